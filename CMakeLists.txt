@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.20)
+project(sphcast VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# No -ffast-math: results must not depend on how the compiler reassociates sums.
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(SPHCAST_NATIVE "Optimise for this machine's CPU" ON)
+if(SPHCAST_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_compile_options(-march=native)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+file(GLOB_RECURSE SPHCAST_SOURCES CONFIGURE_DEPENDS src/sphcast/*.cpp)
+add_library(sphcast_lib STATIC ${SPHCAST_SOURCES})
+set_target_properties(sphcast_lib PROPERTIES OUTPUT_NAME sphcast)
+target_include_directories(sphcast_lib PUBLIC src)
+target_compile_definitions(sphcast_lib PUBLIC SPHCAST_VERSION="${PROJECT_VERSION}")
+target_link_libraries(sphcast_lib PUBLIC OpenMP::OpenMP_CXX yaml-cpp)
+
+add_executable(sphcast apps/sphcast/main.cpp)
+target_link_libraries(sphcast PRIVATE sphcast_lib)
+
+enable_testing()
+find_package(GTest REQUIRED)
+file(GLOB SPHCAST_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp tests/validation/*.cpp)
+add_executable(sphcast_tests ${SPHCAST_TESTS})
+target_link_libraries(sphcast_tests PRIVATE sphcast_lib GTest::gtest GTest::gtest_main)
+target_compile_definitions(sphcast_tests PRIVATE
+  SPHCAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  SPHCAST_BINARY="$<TARGET_FILE:sphcast>")
+add_dependencies(sphcast_tests sphcast)
+include(GoogleTest)
+gtest_discover_tests(sphcast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  file(GLOB SPHCAST_BENCH CONFIGURE_DEPENDS bench/*.cpp)
+  add_executable(sphcast_bench ${SPHCAST_BENCH})
+  target_link_libraries(sphcast_bench PRIVATE sphcast_lib benchmark::benchmark)
+  target_compile_definitions(sphcast_bench PRIVATE SPHCAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

@@ -1,0 +1,57 @@
+#pragma once
+// Dam-break (collapsing column) front: detection in a particle set and comparison with
+// Martin & Moyce (1952), n^2 = 2, whose table is cases/data/martin_moyce_n2_front.csv.
+// Dimensionless variables: T = t sqrt(2 g / a), Z = z / a for a column of base width a.
+#include <string>
+#include <vector>
+
+#include "sphcast/particles/particle_set.hpp"
+
+namespace sphcast {
+
+// Front rule, lengths in particle spacings.
+inline constexpr double front_neighbour_radius = 1.5;
+inline constexpr int front_min_neighbours = 3;
+inline constexpr double front_layer_height = 10.0;
+
+// Largest x (axis 0) among the centres of fluid particles that are attached to the floor:
+//  - in the lower layer: 0 <= x[up_axis] - floor_y < front_layer_height * spacing, and
+//  - not spray: at least front_min_neighbours other fluid particles (at any height) lie
+//    within front_neighbour_radius * spacing.
+// A particle centre is returned, not centre + spacing/2, in the units of the positions.
+// In 2D a film one particle thick has only 2 such neighbours and does not count.
+// Returns NaN when no particle qualifies (no fluid yet). O(N log N) with a hashed cell grid.
+// Throws InputError unless spacing > 0 and 0 < up_axis < D.
+template <int D>
+double dam_break_front(const ParticleSet<D>& p, double spacing, double floor_y, int up_axis = D - 1);
+
+struct FrontSample {
+    double T, Z;
+};
+
+struct FrontMetrics {
+    double speed_sim;    // dZ/dT, least squares over t_fit_lo <= T <= t_fit_hi
+    double speed_exp;
+    double speed_error;  // (speed_sim - speed_exp) / speed_exp
+    double raw_rms;      // RMS of (Z_sim - Z_exp) / Z_exp over the compared rows, no shift
+    double raw_max;      // largest |relative error|, no shift
+    double best_shift;   // dT in [0, 0.4] minimising the RMS of Z_sim(T - dT) against Z_exp(T)
+    double shifted_rms;  // that minimum
+    int points;          // experimental rows compared
+};
+
+// Compares a simulated front history with the experiment. `sim` must have strictly
+// increasing T; Z_sim is interpolated linearly. The compared rows are the experimental
+// ones with 0 < T <= t_max (the T = 0 row is the initial condition, not a measurement)
+// that the simulated T range covers. The shift models the experiment's late start: a
+// positive dT means the experiment lags. dT is scanned in steps of 0.001 up to 0.4 or
+// up to the largest value for which every Z_sim(T - dT) is still covered, whichever is
+// smaller. Throws InputError if no row is covered or a speed fit has fewer than 2 points.
+FrontMetrics compare_front(const std::vector<FrontSample>& sim, const std::vector<FrontSample>& experiment,
+                           double t_fit_lo = 1.4, double t_fit_hi = 3.0, double t_max = 3.0);
+
+// Reads a "T,Z" CSV with that header line and strictly increasing T. Blank lines are
+// skipped. Throws InputError naming the file and line on unreadable or bad content.
+std::vector<FrontSample> read_front_csv(const std::string& path);
+
+}  // namespace sphcast

@@ -1,0 +1,37 @@
+#pragma once
+// Line fits and whole-field diagnostics: the hydrostatic check fits p against depth,
+// and every run reports energies, mass and the largest density deviation.
+#include <cstddef>
+#include <vector>
+
+#include "sphcast/core/vec.hpp"
+#include "sphcast/particles/particle_set.hpp"
+
+namespace sphcast {
+
+struct LineFit {
+    double slope, intercept;
+};
+
+// Least-squares line y = slope * x + intercept.
+// Throws InputError on mismatched sizes, fewer than 2 points or all x equal.
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
+
+template <int D>
+struct FieldStats {
+    double max_speed;
+    double max_density_deviation;  // max |rho/rho0 - 1| over fluid
+    double kinetic_energy;         // sum 0.5 m |v|^2
+    double potential_energy;       // sum -m g.x, zero at the origin
+    double total_mass;
+    std::size_t fluid_count;
+};
+
+// Sums over fluid particles only, using the predicted fields `velocity` and `density`
+// at t. One serial loop in index order, so the result does not depend on the thread
+// count (it does depend on the particle order, which the cell sort changes).
+// All zero for a set without fluid. Throws InputError if rho0 <= 0.
+template <int D>
+FieldStats<D> field_stats(const ParticleSet<D>& p, double rho0, const Vec<D, double>& gravity);
+
+}  // namespace sphcast

@@ -1,0 +1,119 @@
+#pragma once
+// A case: everything a run needs, in SI units, with defaults filled in.
+// The defaults live in the schema table (case/schema.cpp), not here: this struct holds
+// the resolved values that the reader writes.
+#include <array>
+#include <string>
+#include <vector>
+
+namespace sphcast {
+
+struct BoxSpec {
+    std::array<double, 3> min{};
+    std::array<double, 3> max{};
+    bool operator==(const BoxSpec&) const = default;
+};
+
+// A fluid block: particles on the lattice of spacing dp anchored at `min`.
+struct FluidBoxSpec : BoxSpec {
+    std::array<double, 3> velocity{};
+    bool operator==(const FluidBoxSpec&) const = default;
+};
+
+// A hollow box whose faces are walls; faces named in `open` ("+y", "-x", ...) are left out.
+struct WallBoxSpec : BoxSpec {
+    std::vector<std::string> open;
+    bool operator==(const WallBoxSpec&) const = default;
+};
+
+// A finite plane of wall particles perpendicular to `axis` at `position`, spanning
+// [min, max] along the other axes; the fluid is on the side `fluid_side` (+1 or -1).
+struct WallPlaneSpec : BoxSpec {
+    int axis = 1;
+    double position = 0;
+    int fluid_side = 1;
+    bool operator==(const WallPlaneSpec&) const = default;
+};
+
+enum class WallSlip { no_slip, free_slip };
+
+// What the run compares itself against; its figures go to summary.json.
+struct ValidationSpec {
+    std::string type = "none";  // none | hydrostatic | dam_break | poiseuille
+    double column_width = 0;    // dam break: a
+    double column_height = 0;   // dam break: 2a; hydrostatic: H
+    double gap = 0;             // poiseuille: plate gap L
+    std::string data;           // dam break: front CSV (T,Z)
+    bool operator==(const ValidationSpec&) const = default;
+};
+
+struct Case {
+    std::string name = "case";
+    std::string source_file;  // where it was read from (for messages)
+    int dimension = 2;
+
+    // particles
+    double spacing = 0.0;          // dp [m]
+    double smoothing_ratio = 1.3;  // h / dp
+
+    // fluid
+    double density = 1000.0;       // rho0 [kg/m^3]
+    double viscosity = 1.0e-3;     // dynamic viscosity mu [Pa s]
+    double max_velocity = 0.0;     // expected v_max [m/s]
+    double sound_speed = 0.0;      // c0 [m/s]; 0 means 10 * max_velocity
+    double gamma = 7.0;            // Tait exponent, Eq. 8
+
+    std::array<double, 3> gravity{0.0, -9.81, 0.0};
+
+    // time
+    double start_time = 0.0;
+    double end_time = 0.0;
+    double output_interval = 0.0;
+    std::vector<double> output_times;  // extra snapshot times
+
+    // numerics
+    bool artificial_viscosity = true;
+    double av_alpha = 0.1;         // alpha_Pi, Eq. 7 (the schema default)
+    double av_beta = 0.0;          // beta_Pi, Eq. 7
+    double xsph_epsilon = 0.3;     // Eq. 21 (0 disables)
+    bool mls = true;
+    int mls_interval = 30;         // steps between MLS re-initialisations, Eqs. 16-20
+    double cfl_factor = 0.4;       // lambda1, Eq. 15
+    double force_factor = 0.25;    // lambda2, Eq. 15
+    double viscous_factor = 0.125; // dt <= factor * h^2 / nu
+    double max_dt = 1.0;
+
+    // walls
+    WallSlip wall_slip = WallSlip::no_slip;
+    double lj_strength = 1.0;      // D = lj_strength * max_velocity^2, Eq. 9
+    double lj_r0_ratio = 1.0;      // r0 / dp
+    int lj_n1 = 12;
+    int lj_n2 = 4;
+    int wall_layers = 0;           // 0: enough layers to fill the kernel support
+
+    // domain
+    std::array<bool, 3> periodic{false, false, false};
+    std::array<double, 3> domain_min{};
+    std::array<double, 3> domain_max{};
+
+    // geometry
+    std::vector<FluidBoxSpec> fluid_boxes;
+    std::vector<WallBoxSpec> wall_boxes;
+    std::vector<WallPlaneSpec> wall_planes;
+
+    // output
+    bool write_vtu = true;
+    int threads = 0;  // 0: OpenMP default
+
+    ValidationSpec validation;
+
+    bool operator==(const Case&) const = default;  // e.g. a case_to_yaml round trip
+
+    // Derived values.
+    double h() const { return smoothing_ratio * spacing; }
+    double c0() const { return sound_speed > 0 ? sound_speed : 10.0 * max_velocity; }
+    double tait_b() const { return density * c0() * c0() / gamma; }  // B = rho0 c0^2 / gamma, Eq. 8
+    double kinematic_viscosity() const { return viscosity / density; }
+};
+
+}  // namespace sphcast

@@ -1,0 +1,319 @@
+#include "sphcast/case/schema.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace sphcast {
+namespace {
+
+constexpr Bound above(double v) { return {v, false}; }
+constexpr Bound at_least(double v) { return {v, true}; }
+constexpr Bound at_most(double v) { return {v, true}; }
+
+// Captureless, so it converts to the table's function pointer; list rows use `i`.
+#define SPHCAST_FIELD(expr) [](Case& c, std::size_t i) -> CaseField { (void)i; return &(expr); }
+
+std::vector<CaseKey> make_table() {
+    using enum KeyType;
+    const std::vector<std::string_view> axes{"x", "y", "z"};
+    const std::vector<std::string_view> faces{"-x", "+x", "-y", "+y", "-z", "+z"};
+    return {
+        {.path = "name", .type = text, .default_yaml = "case",
+         .doc = "Label for the run, used in output file names.",
+         .field = SPHCAST_FIELD(c.name)},
+        {.path = "dimension", .type = integer, .required = true, .min = at_least(2),
+         .max = at_most(3), .example = "2",
+         .doc = "2 or 3; every vector in the file has this many entries.",
+         .field = SPHCAST_FIELD(c.dimension)},
+
+        {.path = "particles.spacing", .type = number, .required = true, .min = above(0),
+         .example = "0.01", .unit = "m", .doc = "Initial particle spacing dp.",
+         .field = SPHCAST_FIELD(c.spacing)},
+        {.path = "particles.smoothing_ratio", .type = number, .default_yaml = "1.3",
+         .min = at_least(1), .max = at_most(3), .doc = "Smoothing length over spacing, h/dp.",
+         .field = SPHCAST_FIELD(c.smoothing_ratio)},
+
+        {.path = "fluid.density", .type = number, .default_yaml = "1000", .min = above(0),
+         .unit = "kg/m^3", .doc = "Rest density rho0.", .field = SPHCAST_FIELD(c.density)},
+        {.path = "fluid.viscosity", .type = number, .default_yaml = "1.0e-3", .min = at_least(0),
+         .unit = "Pa s", .doc = "Dynamic viscosity mu.", .field = SPHCAST_FIELD(c.viscosity)},
+        {.path = "fluid.max_velocity", .type = number, .required = true, .min = above(0),
+         .example = "2.0", .unit = "m/s",
+         .doc = "Largest expected speed; sets c0 and the wall strength.",
+         .field = SPHCAST_FIELD(c.max_velocity)},
+        {.path = "fluid.sound_speed", .type = number, .default_yaml = "0", .min = at_least(0),
+         .unit = "m/s", .doc = "Speed of sound c0; 0 means 10 * max_velocity.",
+         .field = SPHCAST_FIELD(c.sound_speed)},
+        {.path = "fluid.gamma", .type = number, .default_yaml = "7", .min = above(1),
+         .doc = "Tait equation exponent.", .field = SPHCAST_FIELD(c.gamma)},
+
+        {.path = "gravity", .type = vector, .default_yaml = "[0, -9.81]",
+         .default_3d = "[0, 0, -9.81]", .unit = "m/s^2", .doc = "Body acceleration.",
+         .field = SPHCAST_FIELD(c.gravity)},
+
+        {.path = "time.start", .type = number, .default_yaml = "0", .unit = "s",
+         .doc = "Simulated time at the first step.", .field = SPHCAST_FIELD(c.start_time)},
+        {.path = "time.end", .type = number, .required = true, .example = "1.0", .unit = "s",
+         .doc = "Simulated time to stop at; must exceed time.start.",
+         .field = SPHCAST_FIELD(c.end_time)},
+        {.path = "time.output_interval", .type = number, .required = true, .min = above(0),
+         .example = "0.01", .unit = "s", .doc = "Simulated time between snapshots.",
+         .field = SPHCAST_FIELD(c.output_interval)},
+        {.path = "time.output_times", .type = number_list, .default_yaml = "[]", .unit = "s",
+         .doc = "Extra snapshot times, each within [time.start, time.end].",
+         .field = SPHCAST_FIELD(c.output_times)},
+
+        {.path = "numerics.artificial_viscosity.enabled", .type = boolean, .default_yaml = "true",
+         .doc = "Add Monaghan artificial viscosity.",
+         .field = SPHCAST_FIELD(c.artificial_viscosity)},
+        {.path = "numerics.artificial_viscosity.alpha", .type = number, .default_yaml = "0.1",
+         .min = at_least(0), .doc = "Linear coefficient alpha_Pi.",
+         .field = SPHCAST_FIELD(c.av_alpha)},
+        {.path = "numerics.artificial_viscosity.beta", .type = number, .default_yaml = "0",
+         .min = at_least(0), .doc = "Quadratic coefficient beta_Pi.",
+         .field = SPHCAST_FIELD(c.av_beta)},
+        {.path = "numerics.xsph.epsilon", .type = number, .default_yaml = "0.3",
+         .min = at_least(0), .max = at_most(1), .doc = "XSPH velocity smoothing; 0 disables.",
+         .field = SPHCAST_FIELD(c.xsph_epsilon)},
+        {.path = "numerics.mls.enabled", .type = boolean, .default_yaml = "true",
+         .doc = "Re-initialise density with the MLS filter.", .field = SPHCAST_FIELD(c.mls)},
+        {.path = "numerics.mls.interval", .type = integer, .default_yaml = "30",
+         .min = at_least(1), .doc = "Steps between MLS re-initialisations.",
+         .field = SPHCAST_FIELD(c.mls_interval)},
+        {.path = "numerics.time_step.cfl_factor", .type = number, .default_yaml = "0.4",
+         .min = above(0), .max = at_most(1), .doc = "Courant factor on h / c0.",
+         .field = SPHCAST_FIELD(c.cfl_factor)},
+        {.path = "numerics.time_step.force_factor", .type = number, .default_yaml = "0.25",
+         .min = above(0), .max = at_most(1),
+         .doc = "Factor on sqrt(h / a), a the largest acceleration.",
+         .field = SPHCAST_FIELD(c.force_factor)},
+        {.path = "numerics.time_step.viscous_factor", .type = number, .default_yaml = "0.125",
+         .min = above(0), .max = at_most(1), .doc = "Factor on h^2 / nu.",
+         .field = SPHCAST_FIELD(c.viscous_factor)},
+        {.path = "numerics.time_step.max", .type = number, .default_yaml = "1.0",
+         .min = above(0), .unit = "s", .doc = "Upper limit on the time step.",
+         .field = SPHCAST_FIELD(c.max_dt)},
+
+        // Choice order matches the WallSlip enumerators.
+        {.path = "walls.slip", .type = choice, .default_yaml = "no-slip",
+         .choices = {"no-slip", "free-slip"}, .doc = "Tangential condition at walls.",
+         .field = SPHCAST_FIELD(c.wall_slip)},
+        {.path = "walls.lj_strength", .type = number, .default_yaml = "1.0", .min = above(0),
+         .doc = "Repulsion D = lj_strength * max_velocity^2.",
+         .field = SPHCAST_FIELD(c.lj_strength)},
+        {.path = "walls.lj_r0_ratio", .type = number, .default_yaml = "1.0", .min = above(0),
+         .doc = "Repulsion cut-off r0 = lj_r0_ratio * dp.",
+         .field = SPHCAST_FIELD(c.lj_r0_ratio)},
+        {.path = "walls.lj_n1", .type = integer, .default_yaml = "12", .min = at_least(2),
+         .doc = "Repulsive exponent; must exceed walls.lj_n2.", .field = SPHCAST_FIELD(c.lj_n1)},
+        {.path = "walls.lj_n2", .type = integer, .default_yaml = "4", .min = at_least(1),
+         .doc = "Attractive exponent.", .field = SPHCAST_FIELD(c.lj_n2)},
+        {.path = "walls.layers", .type = integer, .default_yaml = "0", .min = at_least(0),
+         .doc = "Wall particle layers; 0 fills the kernel support.",
+         .field = SPHCAST_FIELD(c.wall_layers)},
+
+        {.path = "domain.periodic", .type = choice_list, .default_yaml = "[]", .choices = axes,
+         .per_axis = true, .example = "[x]",
+         .doc = "Periodic axes; needs domain.min and domain.max.",
+         .field = SPHCAST_FIELD(c.periodic)},
+        {.path = "domain.min", .type = vector, .default_yaml = "[0, 0]",
+         .default_3d = "[0, 0, 0]", .example = "[0, 0]", .unit = "m",
+         .doc = "Lower domain corner; required when domain.periodic is set.",
+         .field = SPHCAST_FIELD(c.domain_min)},
+        {.path = "domain.max", .type = vector, .default_yaml = "[0, 0]",
+         .default_3d = "[0, 0, 0]", .example = "[1, 1]", .unit = "m",
+         .doc = "Upper domain corner; as domain.min, and above it on periodic axes.",
+         .field = SPHCAST_FIELD(c.domain_max)},
+
+        {.path = "geometry.fluid_boxes", .type = item_list, .required = true,
+         .example = "[{min: [0, 0], max: [0.5, 1]}]",
+         .doc = "Blocks of fluid on the dp lattice anchored at min; at least one.",
+         .field = SPHCAST_FIELD(c.fluid_boxes)},
+        {.path = "geometry.fluid_boxes[].min", .type = vector, .required = true,
+         .example = "[0, 0]", .unit = "m", .doc = "Lower corner.",
+         .field = SPHCAST_FIELD(c.fluid_boxes[i].min)},
+        {.path = "geometry.fluid_boxes[].max", .type = vector, .required = true,
+         .example = "[0.5, 1]", .unit = "m", .doc = "Upper corner, above min on every axis.",
+         .field = SPHCAST_FIELD(c.fluid_boxes[i].max)},
+        {.path = "geometry.fluid_boxes[].velocity", .type = vector, .default_yaml = "[0, 0]",
+         .default_3d = "[0, 0, 0]", .unit = "m/s", .doc = "Initial velocity.",
+         .field = SPHCAST_FIELD(c.fluid_boxes[i].velocity)},
+        {.path = "geometry.wall_boxes", .type = item_list, .default_yaml = "[]",
+         .doc = "Hollow boxes whose faces are walls.", .field = SPHCAST_FIELD(c.wall_boxes)},
+        {.path = "geometry.wall_boxes[].min", .type = vector, .required = true,
+         .example = "[0, 0]", .unit = "m", .doc = "Lower corner of the inner surface.",
+         .field = SPHCAST_FIELD(c.wall_boxes[i].min)},
+        {.path = "geometry.wall_boxes[].max", .type = vector, .required = true,
+         .example = "[1, 1]", .unit = "m", .doc = "Upper corner, above min on every axis.",
+         .field = SPHCAST_FIELD(c.wall_boxes[i].max)},
+        {.path = "geometry.wall_boxes[].open", .type = choice_list, .default_yaml = "[]",
+         .choices = faces, .per_axis = true, .example = "[\"+y\"]",
+         .doc = "Faces left out of the box.",
+         .field = SPHCAST_FIELD(c.wall_boxes[i].open)},
+        {.path = "geometry.wall_planes", .type = item_list, .default_yaml = "[]",
+         .doc = "Finite flat walls.", .field = SPHCAST_FIELD(c.wall_planes)},
+        {.path = "geometry.wall_planes[].axis", .type = choice, .required = true,
+         .choices = axes, .per_axis = true, .example = "y", .doc = "Normal of the plane.",
+         .field = SPHCAST_FIELD(c.wall_planes[i].axis)},
+        {.path = "geometry.wall_planes[].position", .type = number, .required = true,
+         .example = "0", .unit = "m", .doc = "Coordinate of the plane on its axis.",
+         .field = SPHCAST_FIELD(c.wall_planes[i].position)},
+        {.path = "geometry.wall_planes[].fluid_side", .type = sign, .required = true,
+         .example = "1", .doc = "Side of the plane the fluid is on.",
+         .field = SPHCAST_FIELD(c.wall_planes[i].fluid_side)},
+        {.path = "geometry.wall_planes[].min", .type = vector, .required = true,
+         .example = "[0, 0]", .unit = "m",
+         .doc = "Lower end of the span; the axis entry is unused.",
+         .field = SPHCAST_FIELD(c.wall_planes[i].min)},
+        {.path = "geometry.wall_planes[].max", .type = vector, .required = true,
+         .example = "[1, 0]", .unit = "m", .doc = "Upper end, above min off the axis.",
+         .field = SPHCAST_FIELD(c.wall_planes[i].max)},
+
+        {.path = "output.vtu", .type = boolean, .default_yaml = "true",
+         .doc = "Write VTU snapshots.", .field = SPHCAST_FIELD(c.write_vtu)},
+        {.path = "run.threads", .type = integer, .default_yaml = "0", .min = at_least(0),
+         .doc = "Worker threads; 0 uses all cores.", .field = SPHCAST_FIELD(c.threads)},
+
+        {.path = "validation.type", .type = choice, .default_yaml = "none",
+         .choices = {"none", "hydrostatic", "dam_break", "poiseuille"},
+         .doc = "Reference solution to compare against.",
+         .field = SPHCAST_FIELD(c.validation.type)},
+        {.path = "validation.column_width", .type = number, .default_yaml = "0",
+         .min = at_least(0), .unit = "m", .doc = "Dam break: initial column width a.",
+         .field = SPHCAST_FIELD(c.validation.column_width)},
+        {.path = "validation.column_height", .type = number, .default_yaml = "0",
+         .min = at_least(0), .unit = "m", .doc = "Dam break or hydrostatic: column height.",
+         .field = SPHCAST_FIELD(c.validation.column_height)},
+        {.path = "validation.gap", .type = number, .default_yaml = "0", .min = at_least(0),
+         .unit = "m", .doc = "Poiseuille: gap between the plates.",
+         .field = SPHCAST_FIELD(c.validation.gap)},
+        {.path = "validation.data", .type = path, .default_yaml = "\"\"",
+         .doc = "Reference CSV, relative to the case file; must exist if given.",
+         .field = SPHCAST_FIELD(c.validation.data)},
+    };
+}
+
+#undef SPHCAST_FIELD
+
+std::string type_name(const CaseKey& key) {
+    switch (key.type) {
+        case KeyType::text: return "string";
+        case KeyType::path: return "path";
+        case KeyType::choice: return "choice";
+        case KeyType::boolean: return "bool";
+        case KeyType::integer: return "integer";
+        case KeyType::number: return "number";
+        case KeyType::sign: return "integer";
+        case KeyType::vector: return "vector";
+        case KeyType::number_list: return "list of numbers";
+        case KeyType::choice_list: return "list of choices";
+        case KeyType::item_list: return "list of maps";
+    }
+    return "";
+}
+
+std::string quoted_list(const std::vector<std::string_view>& words) {
+    std::string out;
+    for (auto w : words) out += (out.empty() ? "`" : ", `") + std::string(w) + "`";
+    return out;
+}
+
+std::string allowed_text(const CaseKey& key) {
+    if (key.type == KeyType::sign) return "`1`, `-1`";
+    if (!key.choices.empty())
+        return quoted_list(key.choices) + (key.per_axis ? " (z only in 3D)" : "");
+    return describe_range(key);
+}
+
+std::string default_text(const CaseKey& key) {
+    if (key.required) return "required";
+    std::string out;
+    out.append("`").append(key.default_yaml).append("`");
+    if (!key.default_3d.empty()) out.append(" (2D), `").append(key.default_3d).append("` (3D)");
+    return out;
+}
+
+}  // namespace
+
+const std::vector<CaseKey>& case_keys() {
+    static const std::vector<CaseKey> table = make_table();
+    return table;
+}
+
+const CaseKey* find_case_key(std::string_view path) {
+    for (const auto& key : case_keys())
+        if (key.path == path) return &key;
+    return nullptr;
+}
+
+bool is_item_key(const CaseKey& key) { return key.path.find("[].") != std::string_view::npos; }
+
+std::vector<const CaseKey*> item_keys(const CaseKey& list) {
+    const std::string prefix = std::string(list.path) + "[].";
+    std::vector<const CaseKey*> out;
+    for (const auto& key : case_keys())
+        if (key.path.starts_with(prefix)) out.push_back(&key);
+    return out;
+}
+
+std::string_view leaf_name(std::string_view path) {
+    const auto dot = path.rfind('.');
+    return dot == std::string_view::npos ? path : path.substr(dot + 1);
+}
+
+std::vector<std::string_view> allowed_choices(const CaseKey& key, int dimension) {
+    if (!key.per_axis || dimension == 3) return key.choices;
+    return {key.choices.begin(), key.choices.begin() + key.choices.size() * 2 / 3};
+}
+
+std::string_view default_for(const CaseKey& key, int dimension) {
+    return dimension == 3 && !key.default_3d.empty() ? key.default_3d : key.default_yaml;
+}
+
+std::string_view example_for(const CaseKey& key) {
+    return key.example.empty() ? key.default_yaml : key.example;
+}
+
+std::string describe_range(const CaseKey& key) {
+    const auto& lo = key.min;
+    const auto& hi = key.max;
+    // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+    std::string out;
+    if (lo && hi) {
+        out.append(lo->inclusive ? "[" : "(").append(format_number(lo->value)).append(", ");
+        out.append(format_number(hi->value)).append(hi->inclusive ? "]" : ")");
+    } else if (lo) {
+        out.append(lo->inclusive ? ">= " : "> ").append(format_number(lo->value));
+    } else if (hi) {
+        out.append(hi->inclusive ? "<= " : "< ").append(format_number(hi->value));
+    }
+    return out;
+}
+
+bool in_range(const CaseKey& key, double value) {
+    const bool lo_ok = !key.min || (key.min->inclusive ? value >= key.min->value
+                                                       : value > key.min->value);
+    const bool hi_ok = !key.max || (key.max->inclusive ? value <= key.max->value
+                                                       : value < key.max->value);
+    return lo_ok && hi_ok && !std::isnan(value);
+}
+
+std::string format_number(double value) {
+    std::array<char, 32> buf{};
+    const auto end = std::to_chars(buf.data(), buf.data() + buf.size(), value).ptr;
+    return std::string(buf.data(), end);
+}
+
+std::string schema_markdown() {
+    std::string out =
+        "| Key | Type | Default | Allowed | Unit | Meaning |\n"
+        "|---|---|---|---|---|---|\n";
+    for (const auto& key : case_keys()) {
+        out += "| `" + std::string(key.path) + "` | " + type_name(key) + " | " +
+               default_text(key) + " | " + allowed_text(key) + " | " + std::string(key.unit) +
+               " | " + std::string(key.doc) + " |\n";
+    }
+    return out;
+}
+
+}  // namespace sphcast

@@ -1,0 +1,175 @@
+#pragma once
+// Cell linked-list neighbour search (Sec. 4.2) in its sorted form: particles are
+// counting-sorted by cell every step, so a cell's particles are contiguous and
+// neighbour search is O(N). Periodic axes wrap cells and shift the pair vector.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "sphcast/core/error.hpp"
+#include "sphcast/core/vec.hpp"
+#include "sphcast/particles/particle_set.hpp"
+
+namespace sphcast {
+
+template <int D>
+struct Domain {
+    std::array<bool, D> periodic{};
+    Vec<D, double> min{};  // used on periodic axes only
+    Vec<D, double> max{};
+
+    double length(int a) const { return max[a] - min[a]; }
+};
+
+template <int D>
+class CellGrid {
+public:
+    // Wraps periodic coordinates, sorts all particle fields by cell and builds the cell starts.
+    void build(ParticleSet<D>& p, real support, const Domain<D>& domain) {
+        support2_ = support * support;
+        domain_ = domain;
+        wrap_periodic(p);
+        layout(p, support);
+        sort_by_cell(p);
+    }
+
+    // Calls f(j, x_ij, r2) for every particle j within the support of particle i (i itself
+    // included, with x_ij = 0), in a fixed order: results do not depend on the thread count.
+    template <typename F>
+    void for_each_neighbour(const ParticleSet<D>& p, std::size_t i, F&& f) const {
+        const Vec<D> xi = p.position[i];
+        const std::array<int, D> ci = cell_coords(xi);
+        std::array<int, D> off{};
+        for (int a = 0; a < D; ++a) off[a] = -1;
+        while (true) {
+            visit_cell(p, xi, ci, off, f);
+            int a = 0;
+            while (a < D && ++off[a] > 1) off[a++] = -1;
+            if (a == D) break;
+        }
+    }
+
+    std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
+    std::size_t bytes() const { return cell_start_.capacity() * sizeof(std::uint32_t) + order_.capacity() * sizeof(std::uint32_t); }
+
+private:
+    void wrap_periodic(ParticleSet<D>& p) const {
+        for (int a = 0; a < D; ++a) {
+            if (!domain_.periodic[a]) continue;
+            const real lo = real(domain_.min[a]), len = real(domain_.length(a));
+            for (auto& x : p.position) {
+                if (x[a] < lo) x[a] += len;
+                else if (x[a] >= lo + len) x[a] -= len;
+            }
+        }
+    }
+
+    void layout(const ParticleSet<D>& p, real support) {
+        Vec<D> lo, hi;
+        for (int a = 0; a < D; ++a) { lo[a] = std::numeric_limits<real>::max(); hi[a] = -lo[a]; }
+        for (const auto& x : p.position)
+            for (int a = 0; a < D; ++a) { lo[a] = std::min(lo[a], x[a]); hi[a] = std::max(hi[a], x[a]); }
+        // Far-flung particles must not blow up the cell count: grow the cells instead
+        // (larger cells stay correct, only slower).
+        const double max_cells = 8.0 * double(p.size()) + 1024.0;
+        real size = support;
+        for (int attempt = 0; attempt < 64; ++attempt) {
+            double cells = 1;
+            for (int a = 0; a < D; ++a) cells *= cells_along(a, lo, hi, size);
+            if (cells <= max_cells) break;
+            size *= real(1.25);
+        }
+        for (int a = 0; a < D; ++a) {
+            n_[a] = cells_along(a, lo, hi, size);
+            if (domain_.periodic[a]) {
+                if (n_[a] < 3)
+                    throw InputError("periodic axis " + std::to_string(a) +
+                                     " is shorter than 3 kernel supports; make the domain longer");
+                origin_[a] = real(domain_.min[a]);
+                cell_size_[a] = real(domain_.length(a) / n_[a]);
+            } else {
+                origin_[a] = lo[a];
+                cell_size_[a] = size;
+            }
+            inv_cell_[a] = 1 / cell_size_[a];
+        }
+    }
+
+    int cells_along(int a, const Vec<D>& lo, const Vec<D>& hi, real size) const {
+        if (domain_.periodic[a]) return int(std::floor(domain_.length(a) / size));
+        return int(std::floor((hi[a] - lo[a]) / size)) + 1;
+    }
+
+    std::array<int, D> cell_coords(const Vec<D>& x) const {
+        std::array<int, D> c{};
+        for (int a = 0; a < D; ++a)
+            c[a] = std::clamp(int((x[a] - origin_[a]) * inv_cell_[a]), 0, n_[a] - 1);
+        return c;
+    }
+
+    std::size_t linear(const std::array<int, D>& c) const {
+        std::size_t idx = 0;
+        for (int a = D - 1; a >= 0; --a) idx = idx * std::size_t(n_[a]) + std::size_t(c[a]);
+        return idx;
+    }
+
+    // Stable counting sort: the new index k holds the old particle order_[k].
+    void sort_by_cell(ParticleSet<D>& p) {
+        std::size_t cells = 1;
+        for (int a = 0; a < D; ++a) cells *= std::size_t(n_[a]);
+        cell_start_.assign(cells + 1, 0);
+        const std::size_t n = p.size();
+        for (std::size_t i = 0; i < n; ++i) ++cell_start_[linear(cell_coords(p.position[i])) + 1];
+        for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+        order_.resize(n);
+        std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+        for (std::size_t i = 0; i < n; ++i) order_[fill[linear(cell_coords(p.position[i]))]++] = std::uint32_t(i);
+        p.for_each_field([&](auto& field) { permute(field); });
+    }
+
+    template <typename T>
+    void permute(std::vector<T>& field) const {
+        std::vector<T> sorted(field.size());
+        for (std::size_t k = 0; k < field.size(); ++k) sorted[k] = field[order_[k]];
+        field.swap(sorted);
+    }
+
+    template <typename F>
+    void visit_cell(const ParticleSet<D>& p, const Vec<D>& xi, const std::array<int, D>& ci,
+                    const std::array<int, D>& off, F& f) const {
+        std::array<int, D> c{};
+        Vec<D> shift{};
+        for (int a = 0; a < D; ++a) {
+            c[a] = ci[a] + off[a];
+            if (domain_.periodic[a]) {
+                const real len = real(domain_.length(a));
+                if (c[a] < 0) { c[a] += n_[a]; shift[a] = len; }
+                else if (c[a] >= n_[a]) { c[a] -= n_[a]; shift[a] = -len; }
+            } else if (c[a] < 0 || c[a] >= n_[a]) {
+                return;
+            }
+        }
+        const std::size_t cell = linear(c);
+        const std::uint32_t end = cell_start_[cell + 1];
+        for (std::uint32_t j = cell_start_[cell]; j < end; ++j) {
+            Vec<D> x_ij = xi - p.position[j];
+            x_ij += shift;
+            const real r2 = norm2(x_ij);
+            if (r2 < support2_) f(std::size_t(j), x_ij, r2);
+        }
+    }
+
+    Domain<D> domain_{};
+    real support2_ = 0;
+    std::array<int, D> n_{};
+    Vec<D> origin_{};
+    std::array<real, D> cell_size_{};
+    std::array<real, D> inv_cell_{};
+    std::vector<std::uint32_t> cell_start_;
+    std::vector<std::uint32_t> order_;
+};
+
+}  // namespace sphcast

@@ -1,0 +1,88 @@
+#pragma once
+// Particle data as a structure of arrays: one std::vector per field, all of length size().
+// The cell grid reorders every field together (see neighbours/cell_grid.hpp), so
+// neighbours are close in memory and gather loops stream through the arrays.
+#include <cstdint>
+#include <vector>
+
+#include "sphcast/core/vec.hpp"
+
+namespace sphcast {
+
+enum class Kind : std::uint8_t {
+    fluid = 0,          // moves with the flow
+    wall = 1,           // fixed Lennard-Jones wall particle, Eq. 9
+    inlet_virtual = 2,  // moves at the inlet velocity, takes part in SPH sums (Sec. 4.1.2)
+    inlet_control = 3,  // inlet particles that push the fluid with Eq. 9 (Sec. 4.1.2)
+};
+
+inline bool is_fluid(Kind k) { return k == Kind::fluid; }
+inline bool is_wall(Kind k) { return k == Kind::wall; }
+
+template <int D>
+struct ParticleSet {
+    using V = Vec<D>;
+
+    // Leapfrog state (Eqs. 10-12): positions at t, velocity and density at t - dt/2.
+    std::vector<V> position;
+    std::vector<V> velocity_half;
+    std::vector<real> density_half;
+
+    // Predicted state at t (Eq. 11) on which the rates are evaluated.
+    std::vector<V> velocity;
+    std::vector<real> density;
+    std::vector<real> pressure;
+
+    // Rates at t.
+    std::vector<V> acceleration;       // dv/dt, Eq. 6 (+ Eq. 9 walls)
+    std::vector<real> density_rate;    // drho/dt, Eq. 5
+    std::vector<V> xsph_velocity;      // the XSPH correction of dr/dt, Eq. 21
+    std::vector<SymTensor<D>> strain_rate;  // shear strain rate tensor epsilon^{ab}
+
+    std::vector<real> mass;
+    std::vector<Kind> kind;
+    std::vector<std::uint32_t> id;  // stable identity across the cell sort
+
+    std::size_t size() const { return position.size(); }
+
+    // Appends one particle at rest-state density; returns its index.
+    std::size_t add(Kind k, const V& x, const V& v, real m, real rho) {
+        position.push_back(x);
+        velocity_half.push_back(v);
+        density_half.push_back(rho);
+        velocity.push_back(v);
+        density.push_back(rho);
+        pressure.push_back(0);
+        acceleration.push_back(V::zero());
+        density_rate.push_back(0);
+        xsph_velocity.push_back(V::zero());
+        strain_rate.push_back(SymTensor<D>{});
+        mass.push_back(m);
+        kind.push_back(k);
+        id.push_back(static_cast<std::uint32_t>(id.size()));
+        return position.size() - 1;
+    }
+
+    std::size_t count(Kind k) const {
+        std::size_t n = 0;
+        for (Kind q : kind) n += (q == k);
+        return n;
+    }
+
+    // Calls f(field) for every per-particle field, so reordering and resizing stay in one place.
+    template <typename F>
+    void for_each_field(F&& f) {
+        f(position); f(velocity_half); f(density_half); f(velocity); f(density); f(pressure);
+        f(acceleration); f(density_rate); f(xsph_velocity); f(strain_rate);
+        f(mass); f(kind); f(id);
+    }
+
+    // Bytes held per particle by the fields above (capacity, not just size).
+    std::size_t bytes() {
+        std::size_t b = 0;
+        for_each_field([&](auto& v) { b += v.capacity() * sizeof(v[0]); });
+        return b;
+    }
+};
+
+}  // namespace sphcast

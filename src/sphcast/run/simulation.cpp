@@ -1,0 +1,91 @@
+#include "sphcast/run/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sphcast/core/error.hpp"
+#include "sphcast/integrate/leapfrog.hpp"
+#include "sphcast/physics/mls.hpp"
+
+namespace sphcast {
+
+template <int D>
+PhysicsModel<D> physics_model_of(const Case& c) {
+    PhysicsModel<D> m;
+    m.kernel = CubicSplineKernel<D>(real(c.h()));
+    m.eos = TaitEquationOfState(real(c.density), real(c.c0()), real(c.gamma));
+    m.viscosity = real(c.viscosity);
+    m.artificial_viscosity = c.artificial_viscosity;
+    m.av_alpha = real(c.av_alpha);
+    m.av_beta = real(c.av_beta);
+    m.xsph_epsilon = real(c.xsph_epsilon);
+    m.no_slip = c.wall_slip == WallSlip::no_slip;
+    m.lj = {real(c.lj_strength * c.max_velocity * c.max_velocity), real(c.lj_r0_ratio * c.spacing), c.lj_n1, c.lj_n2};
+    for (int a = 0; a < D; ++a) m.gravity[a] = real(c.gravity[a]);
+    return m;
+}
+
+template <int D>
+Simulation<D>::Simulation(const Case& c, ParticleSet<D> particles, const Domain<D>& domain)
+    : case_(c), model_(physics_model_of<D>(c)), domain_(domain), p_(std::move(particles)), time_(c.start_time) {
+    factors_ = {c.cfl_factor, c.force_factor, c.viscous_factor, c.max_dt};
+    p_.for_each_field([](auto& field) { field.shrink_to_fit(); });
+}
+
+template <int D>
+double Simulation<D>::measure_density_deviation() const {
+    const std::ptrdiff_t n = std::ptrdiff_t(p_.size());
+    const real rho0 = model_.eos.rho0;
+    double dev = 0;
+#pragma omp parallel for schedule(static) reduction(max : dev)
+    for (std::ptrdiff_t i = 0; i < n; ++i)
+        if (is_fluid(p_.kind[i])) dev = std::max(dev, double(std::abs(p_.density[i] / rho0 - 1)));
+    return dev;
+}
+
+// Eqs. 16-20: the MLS density replaces the predicted density at t; the half-step density is
+// shifted by the same amount so the leapfrog goes on from the filtered field.
+template <int D>
+void Simulation<D>::reinitialise_density() {
+    std::vector<real> filtered;
+    mls_density_reinitialisation(p_, grid_, model_.kernel, filtered);
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+        if (!is_fluid(p_.kind[i])) continue;
+        p_.density_half[i] += filtered[i] - p_.density[i];
+        p_.density[i] = filtered[i];
+    }
+}
+
+template <int D>
+void Simulation<D>::step(double t_limit) {
+    grid_.build(p_, model_.kernel.support(), domain_);
+    leapfrog_predict(p_, dt_prev_);  // Eq. 11
+    if (case_.mls && steps_ > 0 && steps_ % std::size_t(case_.mls_interval) == 0) reinitialise_density();
+    density_deviation_ = measure_density_deviation();
+    max_density_deviation_ = std::max(max_density_deviation_, density_deviation_);
+
+    density_and_strain_rates(p_, grid_, model_);
+    const StepLimits limits = accelerations(p_, grid_, model_);
+    const double h = model_.kernel.h;
+    double dt = combined_time_step(factors_, limits.courant, limits.force,
+                                   viscous_time_step(h, case_.kinematic_viscosity()));  // Eq. 15
+    if (!(dt > 0) || !std::isfinite(dt)) {
+        std::ostringstream msg;
+        msg << "time step became " << dt << " at t = " << time_ << " s (step " << steps_
+            << "): the run is unstable; try a smaller particles.spacing or numerics.time_step.cfl_factor";
+        throw RunError(msg.str());
+    }
+    if (t_limit > time_) dt = std::min(dt, t_limit - time_);
+    leapfrog_advance(p_, dt_prev_, dt);  // Eqs. 10, 12
+    time_ += dt;
+    dt_prev_ = dt;
+    ++steps_;
+}
+
+template PhysicsModel<2> physics_model_of<2>(const Case&);
+template PhysicsModel<3> physics_model_of<3>(const Case&);
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace sphcast

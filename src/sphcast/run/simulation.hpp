@@ -1,0 +1,56 @@
+#pragma once
+// One SPH run in memory: owns the particles and advances them step by step.
+// Each step: sort into cells, predict (Eq. 11), MLS every N steps (Eqs. 16-20), the two
+// gather passes (Eqs. 5-9, 21), the time step (Eqs. 14-15) and the leapfrog update (Eq. 12).
+#include <cstddef>
+
+#include "sphcast/case/case.hpp"
+#include "sphcast/integrate/time_step.hpp"
+#include "sphcast/neighbours/cell_grid.hpp"
+#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/physics/rates.hpp"
+
+namespace sphcast {
+
+template <int D>
+PhysicsModel<D> physics_model_of(const Case& c);
+
+template <int D>
+class Simulation {
+public:
+    Simulation(const Case& c, ParticleSet<D> particles, const Domain<D>& domain);
+
+    // Advances by one time step, never past t_limit (so outputs land on their times).
+    void step(double t_limit);
+
+    double time() const { return time_; }
+    double last_dt() const { return dt_prev_; }
+    std::size_t steps() const { return steps_; }
+    // Largest |rho/rho0 - 1| over fluid particles, at the last step and over the whole run.
+    double density_deviation() const { return density_deviation_; }
+    double max_density_deviation() const { return max_density_deviation_; }
+
+    const ParticleSet<D>& particles() const { return p_; }
+    ParticleSet<D>& particles() { return p_; }
+    const PhysicsModel<D>& model() const { return model_; }
+    const CellGrid<D>& grid() const { return grid_; }
+    std::size_t bytes() { return p_.bytes() + grid_.bytes(); }
+
+private:
+    void reinitialise_density();
+    double measure_density_deviation() const;
+
+    Case case_;
+    PhysicsModel<D> model_;
+    Domain<D> domain_;
+    TimeStepFactors factors_;
+    CellGrid<D> grid_;
+    ParticleSet<D> p_;
+    double time_ = 0;
+    double dt_prev_ = 0;
+    std::size_t steps_ = 0;
+    double density_deviation_ = 0;
+    double max_density_deviation_ = 0;
+};
+
+}  // namespace sphcast

@@ -1,0 +1,203 @@
+#include "sphcast/run/validation_probe.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sphcast/analysis/dam_break.hpp"
+#include "sphcast/analysis/hydrostatic.hpp"
+#include "sphcast/analysis/poiseuille.hpp"
+#include "sphcast/core/error.hpp"
+
+namespace sphcast {
+namespace {
+
+double gravity_norm(const Case& c) {
+    return std::sqrt(c.gravity[0] * c.gravity[0] + c.gravity[1] * c.gravity[1] + c.gravity[2] * c.gravity[2]);
+}
+
+const WallBoxSpec& tank_of(const Case& c) {
+    if (c.wall_boxes.empty())
+        throw InputError(c.source_file + ": validation." + c.validation.type + " needs a wall box (geometry.wall_boxes)");
+    return c.wall_boxes.front();
+}
+
+// Hydrostatic tank: pressure at the bottom against rho0 g H and residual speed, averaged
+// over the last quarter of the run (the weakly compressible fluid rings acoustically).
+template <int D>
+class HydrostaticProbe : public ValidationProbe<D> {
+public:
+    explicit HydrostaticProbe(const Case& c) : c_(c), tank_(tank_of(c)), g_(gravity_norm(c)) {}
+
+    void sample(double time, const ParticleSet<D>& p) override {
+        if (time < c_.start_time + 0.75 * (c_.end_time - c_.start_time)) return;
+        const double H = column_height(p);
+        std::vector<double> y, pr;
+        const int up = D - 1;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (!is_fluid(p.kind[i])) continue;
+            const double h = p.position[i][up] - tank_.min[up];
+            if (h > 0.1 * H && h < 0.7 * H) { y.push_back(h); pr.push_back(p.pressure[i]); }
+        }
+        const LineFit fit = fit_line(y, pr);
+        // The fluid's lowest face lies half a spacing above the wall particles.
+        bottom_.push_back(fit.intercept + fit.slope * 0.5 * c_.spacing);
+        slope_.push_back(-fit.slope);
+    }
+
+    void finish(double, const ParticleSet<D>& p, std::map<std::string, double>& f) override {
+        const double H = column_height(p), expected = c_.density * g_ * H;
+        const double bottom = mean(bottom_), slope = mean(slope_);
+        double vmax = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (is_fluid(p.kind[i])) vmax = std::max(vmax, double(norm(p.velocity[i])));
+        f["hydrostatic_height"] = H;
+        f["hydrostatic_bottom_pressure"] = bottom;
+        f["hydrostatic_expected_pressure"] = expected;
+        f["hydrostatic_bottom_error"] = bottom / expected - 1;
+        f["hydrostatic_gradient_error"] = slope / (c_.density * g_) - 1;
+        f["hydrostatic_speed_ratio"] = vmax / std::sqrt(g_ * H);
+        f["hydrostatic_samples"] = double(bottom_.size());
+    }
+
+private:
+    static double mean(const std::vector<double>& v) {
+        if (v.empty()) throw RunError("hydrostatic validation: no samples in the last quarter of the run; "
+                                      "make time.output_interval smaller than time.end / 4");
+        double s = 0;
+        for (double x : v) s += x;
+        return s / double(v.size());
+    }
+    // Height of the column from its mass: fluid rows between the side walls fill
+    // (extent - dp) of each horizontal axis.
+    double column_height(const ParticleSet<D>& p) const {
+        double area = 1, volume = 0;
+        for (int a = 0; a < D - 1; ++a) area *= (tank_.max[a] - tank_.min[a] - c_.spacing);
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (is_fluid(p.kind[i])) volume += p.mass[i] / c_.density;
+        return volume / area;
+    }
+
+    const Case& c_;
+    const WallBoxSpec& tank_;
+    double g_;
+    std::vector<double> bottom_, slope_;
+};
+
+// Dam break: the front Z(T) against Martin & Moyce (front speed, shifted and raw RMS).
+template <int D>
+class DamBreakProbe : public ValidationProbe<D> {
+public:
+    explicit DamBreakProbe(const Case& c)
+        : c_(c), tank_(tank_of(c)), a_(c.validation.column_width), g_(gravity_norm(c)) {
+        if (!(a_ > 0)) throw InputError(c.source_file + ": validation.column_width must be > 0 for a dam break");
+        if (c.validation.data.empty()) throw InputError(c.source_file + ": validation.data (the T,Z front CSV) is required for a dam break");
+        experiment_ = read_front_csv(c.validation.data);
+    }
+
+    void sample(double time, const ParticleSet<D>& p) override {
+        const double z = dam_break_front(p, c_.spacing, tank_.min[D - 1], D - 1);
+        if (!std::isfinite(z)) return;
+        const double T = (time - c_.start_time) * std::sqrt(2 * g_ / a_);
+        if (!front_.empty() && T <= front_.back().T) return;
+        // The front is a particle centre; the fluid's edge lies half a spacing further on.
+        front_.push_back({T, (z + 0.5 * c_.spacing - tank_.min[0]) / a_});
+    }
+
+    void finish(double, const ParticleSet<D>&, std::map<std::string, double>& f) override {
+        const FrontMetrics m = compare_front(front_, experiment_);
+        f["dam_break_speed_sim"] = m.speed_sim;
+        f["dam_break_speed_exp"] = m.speed_exp;
+        f["dam_break_speed_error"] = m.speed_error;
+        f["dam_break_raw_rms"] = m.raw_rms;
+        f["dam_break_raw_max"] = m.raw_max;
+        f["dam_break_best_shift"] = m.best_shift;
+        f["dam_break_shifted_rms"] = m.shifted_rms;
+        f["dam_break_points"] = m.points;
+    }
+
+    const std::vector<FrontSample>& front() const { return front_; }
+
+private:
+    const Case& c_;
+    const WallBoxSpec& tank_;
+    double a_, g_;
+    std::vector<FrontSample> experiment_, front_;
+};
+
+// Plane Poiseuille flow: velocity profile u(y) against the start-up series, L2 relative to the peak.
+template <int D>
+class PoiseuilleProbe : public ValidationProbe<D> {
+public:
+    explicit PoiseuilleProbe(const Case& c) : c_(c), tank_(tank_of(c)), L_(c.validation.gap) {
+        if (!(L_ > 0)) throw InputError(c.source_file + ": validation.gap must be > 0 for Poiseuille flow");
+    }
+
+    void sample(double time, const ParticleSet<D>& p) override {
+        const double t = time - c_.start_time;
+        if (t <= 0) return;
+        const double e = error_at(t, p);
+        // The early transient (nu t / L^2 < 0.01) is resolved by few particles; judge it from there on.
+        if (c_.kinematic_viscosity() * t / (L_ * L_) >= 0.01) transient_max_ = std::max(transient_max_, e);
+    }
+
+    void finish(double time, const ParticleSet<D>& p, std::map<std::string, double>& f) override {
+        const double t = time - c_.start_time;
+        f["poiseuille_l2_final"] = error_at(t, p);
+        f["poiseuille_l2_transient_max"] = transient_max_;
+        f["poiseuille_peak_exact"] = poiseuille_peak(L_, c_.kinematic_viscosity(), c_.gravity[0]);
+        f["poiseuille_diffusion_time"] = c_.kinematic_viscosity() * t / (L_ * L_);
+    }
+
+private:
+    double error_at(double t, const ParticleSet<D>& p) const {
+        std::vector<double> y, u;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (!is_fluid(p.kind[i])) continue;
+            y.push_back(p.position[i][1] - tank_.min[1]);
+            u.push_back(p.velocity[i][0]);
+        }
+        return profile_l2_error(y, u, t, L_, c_.kinematic_viscosity(), c_.gravity[0]);
+    }
+
+    const Case& c_;
+    const WallBoxSpec& tank_;
+    double L_;
+    double transient_max_ = 0;
+};
+
+}  // namespace
+
+template <int D>
+std::unique_ptr<ValidationProbe<D>> make_validation_probe(const Case& c) {
+    const std::string& t = c.validation.type;
+    if (t == "hydrostatic") return std::make_unique<HydrostaticProbe<D>>(c);
+    if (t == "dam_break") return std::make_unique<DamBreakProbe<D>>(c);
+    if (t == "poiseuille") return std::make_unique<PoiseuilleProbe<D>>(c);
+    return nullptr;
+}
+
+template <int D>
+std::size_t particles_outside_walls(const Case& c, const ParticleSet<D>& p) {
+    if (c.wall_boxes.empty()) return 0;
+    const WallBoxSpec& box = c.wall_boxes.front();
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!is_fluid(p.kind[i])) continue;
+        bool out = false;
+        for (int a = 0; a < D; ++a) {
+            if (c.periodic[a]) continue;
+            const double x = p.position[i][a];
+            const bool top_open = a == D - 1 && std::find(box.open.begin(), box.open.end(), "+" + std::string(1, "xyz"[a])) != box.open.end();
+            out = out || x <= box.min[a] || (!top_open && x >= box.max[a]);
+        }
+        n += out;
+    }
+    return n;
+}
+
+template std::unique_ptr<ValidationProbe<2>> make_validation_probe<2>(const Case&);
+template std::unique_ptr<ValidationProbe<3>> make_validation_probe<3>(const Case&);
+template std::size_t particles_outside_walls<2>(const Case&, const ParticleSet<2>&);
+template std::size_t particles_outside_walls<3>(const Case&, const ParticleSet<3>&);
+
+}  // namespace sphcast

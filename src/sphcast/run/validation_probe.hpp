@@ -1,0 +1,31 @@
+#pragma once
+// Validation probes: what a case compares itself against while it runs (validation.type).
+// Each samples the particles during the run and reports its figures at the end.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sphcast/case/case.hpp"
+#include "sphcast/particles/particle_set.hpp"
+
+namespace sphcast {
+
+template <int D>
+class ValidationProbe {
+public:
+    virtual ~ValidationProbe() = default;
+    virtual void sample(double time, const ParticleSet<D>& p) = 0;
+    virtual void finish(double time, const ParticleSet<D>& p, std::map<std::string, double>& figures) = 0;
+};
+
+// nullptr for validation.type: none.
+template <int D>
+std::unique_ptr<ValidationProbe<D>> make_validation_probe(const Case& c);
+
+// Fluid particles outside the first wall box (its open faces count as outside only
+// beyond the box's far side along gravity): zero for a watertight set-up.
+template <int D>
+std::size_t particles_outside_walls(const Case& c, const ParticleSet<D>& p);
+
+}  // namespace sphcast

@@ -1,0 +1,206 @@
+#include "sphcast/setup/box_setup.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "sphcast/core/error.hpp"
+#include "sphcast/physics/equation_of_state.hpp"
+
+namespace sphcast {
+namespace {
+
+const char* axis_name(int a) { return a == 0 ? "x" : a == 1 ? "y" : "z"; }
+
+// Lattice of one box along one axis: n intervals of spacing `step` from lo to hi.
+struct AxisLattice {
+    double lo = 0, step = 1;
+    int n = 0;
+    double at(int k) const { return lo + step * k; }
+};
+
+AxisLattice lattice_along(double lo, double hi, double dp, int axis, const std::string& what) {
+    const int n = int(std::lround((hi - lo) / dp));
+    if (n < 1)
+        throw InputError(what + ": extent along " + axis_name(axis) + " (" + std::to_string(hi - lo) +
+                         " m) is less than one particle spacing; make the box larger or the spacing smaller");
+    return {lo, (hi - lo) / n, n};
+}
+
+template <int D>
+Vec<D> to_vec(const std::array<double, 3>& a) {
+    Vec<D> v;
+    for (int k = 0; k < D; ++k) v[k] = real(a[k]);
+    return v;
+}
+
+// Calls f(k) for every integer lattice index vector in [lo, hi] per axis.
+template <int D, typename F>
+void for_each_index(const std::array<int, D>& lo, const std::array<int, D>& hi, F&& f) {
+    std::array<int, D> k = lo;
+    while (true) {
+        f(k);
+        int a = 0;
+        while (a < D && ++k[a] > hi[a]) { k[a] = lo[a]; ++a; }
+        if (a == D) return;
+    }
+}
+
+bool face_open(const WallBoxSpec& box, int axis, int side) {
+    const std::string name = std::string(side < 0 ? "-" : "+") + axis_name(axis);
+    for (const auto& f : box.open)
+        if (f == name) return true;
+    return false;
+}
+
+template <int D>
+void add_wall_box(ParticleSet<D>& p, const WallBoxSpec& box, const Case& c, int rows, real mass) {
+    const int behind = rows - 1;
+    std::array<AxisLattice, D> lat;
+    std::array<int, D> lo{}, hi{};
+    for (int a = 0; a < D; ++a) {
+        lat[a] = lattice_along(box.min[a], box.max[a], c.spacing, a, "wall box");
+        const bool periodic = c.periodic[a];
+        lo[a] = periodic ? 0 : (face_open(box, a, -1) ? 0 : -behind);
+        hi[a] = periodic ? lat[a].n - 1 : lat[a].n + (face_open(box, a, +1) ? 0 : behind);
+    }
+    for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
+        // A node is a wall node if it lies on or behind a closed face.
+        bool wall = false;
+        for (int a = 0; a < D && !wall; ++a) {
+            if (c.periodic[a]) continue;
+            wall = (k[a] <= 0 && !face_open(box, a, -1)) || (k[a] >= lat[a].n && !face_open(box, a, +1));
+        }
+        if (!wall) return;
+        Vec<D> x;
+        for (int a = 0; a < D; ++a) x[a] = real(lat[a].at(k[a]));
+        p.add(Kind::wall, x, Vec<D>{}, mass, real(c.density));
+    });
+}
+
+template <int D>
+void add_wall_plane(ParticleSet<D>& p, const WallPlaneSpec& plane, const Case& c, int rows, real mass) {
+    std::array<AxisLattice, D> lat;
+    std::array<int, D> lo{}, hi{};
+    for (int a = 0; a < D; ++a) {
+        if (a == plane.axis) {
+            lat[a] = {plane.position, -plane.fluid_side * c.spacing, rows - 1};
+            hi[a] = rows - 1;
+            continue;
+        }
+        lat[a] = lattice_along(plane.min[a], plane.max[a], c.spacing, a, "wall plane");
+        hi[a] = c.periodic[a] ? lat[a].n - 1 : lat[a].n;
+    }
+    for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
+        Vec<D> x;
+        for (int a = 0; a < D; ++a) x[a] = real(lat[a].at(k[a]));
+        p.add(Kind::wall, x, Vec<D>{}, mass, real(c.density));
+    });
+}
+
+template <int D>
+void add_fluid_box(ParticleSet<D>& p, const FluidBoxSpec& box, const Case& c, real mass) {
+    std::array<AxisLattice, D> lat;
+    std::array<int, D> lo{}, hi{};
+    for (int a = 0; a < D; ++a) {
+        lat[a] = lattice_along(box.min[a], box.max[a], c.spacing, a, "fluid box");
+        hi[a] = c.periodic[a] ? lat[a].n - 1 : lat[a].n;
+    }
+    const Vec<D> v = to_vec<D>(box.velocity);
+    for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
+        Vec<D> x;
+        for (int a = 0; a < D; ++a) x[a] = real(lat[a].at(k[a]));
+        p.add(Kind::fluid, x, v, mass, real(c.density));
+    });
+}
+
+// Removes fluid particles that sit within 3/4 dp of a wall particle.
+template <int D>
+ParticleSet<D> drop_fluid_on_walls(ParticleSet<D> p, const Case& c, const Domain<D>& domain) {
+    const real reach = real(0.75 * c.spacing);
+    CellGrid<D> grid;
+    grid.build(p, reach, domain);
+    std::vector<char> keep(p.size(), 1);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!is_fluid(p.kind[i])) continue;
+        grid.for_each_neighbour(p, i, [&](std::size_t j, const Vec<D>&, real) {
+            if (is_wall(p.kind[j])) keep[i] = 0;
+        });
+    }
+    // Rebuild in id order (walls first, then fluid), so the set-up does not depend on the grid.
+    std::vector<std::size_t> by_id(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
+    ParticleSet<D> out;
+    for (std::size_t i : by_id)
+        if (keep[i]) out.add(p.kind[i], p.position[i], p.velocity[i], p.mass[i], p.density[i]);
+    return out;
+}
+
+// Hydrostatic initial density: p = rho0 |g| (surface - height), surface half a spacing above
+// the highest particle of the fluid, inverted through Eq. 8. Gravity along a periodic axis
+// drives a flow and builds no hydrostatic pressure.
+template <int D>
+void set_hydrostatic_density(ParticleSet<D>& p, const Case& c) {
+    Vec<D, double> g;
+    double g_norm = 0;
+    for (int a = 0; a < D; ++a) { g[a] = c.periodic[a] ? 0.0 : c.gravity[a]; g_norm += g[a] * g[a]; }
+    g_norm = std::sqrt(g_norm);
+    if (g_norm == 0) return;
+    auto height = [&](const Vec<D>& x) {
+        double s = 0;
+        for (int a = 0; a < D; ++a) s -= g[a] / g_norm * x[a];
+        return s;
+    };
+    double surface = -1e300;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (is_fluid(p.kind[i])) surface = std::max(surface, height(p.position[i]));
+    surface += 0.5 * c.spacing;
+    const TaitEquationOfState eos(real(c.density), real(c.c0()), real(c.gamma));
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!is_fluid(p.kind[i])) continue;
+        const real rho = eos.density_for_pressure(real(c.density * g_norm * (surface - height(p.position[i]))));
+        p.density[i] = p.density_half[i] = rho;
+        p.pressure[i] = eos.tait_pressure(rho);
+    }
+}
+
+}  // namespace
+
+int wall_layer_count(const Case& c) {
+    if (c.wall_layers > 0) return c.wall_layers;
+    return int(std::ceil(2.0 * c.smoothing_ratio - 1e-9));  // rows 0..-(n-1) dp reach 2h past the first fluid row
+}
+
+template <int D>
+Domain<D> domain_of(const Case& c) {
+    Domain<D> d;
+    for (int a = 0; a < D; ++a) {
+        d.periodic[a] = c.periodic[a];
+        d.min[a] = c.domain_min[a];
+        d.max[a] = c.domain_max[a];
+    }
+    return d;
+}
+
+template <int D>
+Setup<D> build_box_setup(const Case& c) {
+    const real mass = real(c.density * std::pow(c.spacing, D));
+    const int rows = wall_layer_count(c);
+    ParticleSet<D> p;
+    for (const auto& box : c.wall_boxes) add_wall_box(p, box, c, rows, mass);
+    for (const auto& plane : c.wall_planes) add_wall_plane(p, plane, c, rows, mass);
+    for (const auto& box : c.fluid_boxes) add_fluid_box(p, box, c, mass);
+    Setup<D> s{{}, domain_of<D>(c)};
+    s.particles = drop_fluid_on_walls(std::move(p), c, s.domain);
+    if (s.particles.count(Kind::fluid) == 0)
+        throw InputError(c.source_file + ": the case has no fluid particles: every fluid box lies on walls; "
+                         "check geometry.fluid_boxes against geometry.wall_boxes");
+    set_hydrostatic_density(s.particles, c);
+    return s;
+}
+
+template Setup<2> build_box_setup<2>(const Case&);
+template Setup<3> build_box_setup<3>(const Case&);
+template Domain<2> domain_of<2>(const Case&);
+template Domain<3> domain_of<3>(const Case&);
+
+}  // namespace sphcast

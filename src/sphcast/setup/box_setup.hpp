@@ -1,0 +1,27 @@
+#pragma once
+// Particle set-up for simple geometry: fluid blocks, hollow wall boxes and wall planes.
+#include "sphcast/case/case.hpp"
+#include "sphcast/neighbours/cell_grid.hpp"
+#include "sphcast/particles/particle_set.hpp"
+
+namespace sphcast {
+
+template <int D>
+struct Setup {
+    ParticleSet<D> particles;
+    Domain<D> domain;
+};
+
+// Walls first, then fluid. Fluid lattice nodes closer than 3/4 dp to a wall particle are
+// dropped (they would sit on the wall); fluid starts at rest-state hydrostatic density.
+template <int D>
+Setup<D> build_box_setup(const Case& c);
+
+// Rows of particles in each wall, the first on the wall surface: by default enough that a
+// fluid particle one spacing from the wall has a full kernel support.
+int wall_layer_count(const Case& c);
+
+template <int D>
+Domain<D> domain_of(const Case& c);
+
+}  // namespace sphcast

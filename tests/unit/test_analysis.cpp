@@ -1,0 +1,273 @@
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "sphcast/analysis/dam_break.hpp"
+#include "sphcast/analysis/hydrostatic.hpp"
+#include "sphcast/analysis/poiseuille.hpp"
+#include "sphcast/core/error.hpp"
+
+namespace sphcast {
+namespace {
+
+std::vector<FrontSample> martin_moyce() {
+    return read_front_csv(std::string(SPHCAST_SOURCE_DIR) + "/cases/data/martin_moyce_n2_front.csv");
+}
+
+// Z of the experimental table at T, linear between rows (T within the table).
+double experiment_at(const std::vector<FrontSample>& e, double T) {
+    for (std::size_t i = 1; i < e.size(); ++i)
+        if (T <= e[i].T) return e[i - 1].Z + (T - e[i - 1].T) / (e[i].T - e[i - 1].T) * (e[i].Z - e[i - 1].Z);
+    return e.back().Z;
+}
+
+// A densely sampled "simulation" Z(T) = scale * Z_exp(T + lead) on T in [0, t_end].
+std::vector<FrontSample> synthetic_run(const std::vector<FrontSample>& e, double lead, double scale, double t_end) {
+    std::vector<FrontSample> s;
+    for (int k = 0; k * 0.01 <= t_end + 1e-9; ++k) {
+        const double T = k * 0.01;
+        s.push_back({T, scale * experiment_at(e, T + lead)});
+    }
+    return s;
+}
+
+std::string write_temp(const std::string& name, const std::string& text) {
+    const std::string path = ::testing::TempDir() + name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+TEST(FrontData, ReadsTheMartinMoyceTable) {
+    const auto e = martin_moyce();
+    ASSERT_EQ(e.size(), 16u);
+    EXPECT_DOUBLE_EQ(e.front().T, 0.0);
+    EXPECT_DOUBLE_EQ(e.front().Z, 1.0);
+    EXPECT_DOUBLE_EQ(e.back().T, 3.33);
+    EXPECT_DOUBLE_EQ(e.back().Z, 4.11);
+}
+
+TEST(FrontData, BadLineNamesFileAndLine) {
+    const std::string path = write_temp("bad_front.csv", "T,Z\n0.1,1.0\n0.2;1.1\n");
+    try {
+        read_front_csv(path);
+        FAIL() << "no exception";
+    } catch (const InputError& err) {
+        EXPECT_NE(std::string(err.what()).find(path + ":3:"), std::string::npos) << err.what();
+    }
+    std::remove(path.c_str());
+}
+
+TEST(FrontData, RejectsMissingHeaderAndDecreasingTime) {
+    const std::string no_header = write_temp("no_header.csv", "0.1,1.0\n");
+    const std::string backwards = write_temp("backwards.csv", "T,Z\n0.2,1.0\n0.1,1.1\n");
+    EXPECT_THROW(read_front_csv(no_header), InputError);
+    EXPECT_THROW(read_front_csv(backwards), InputError);
+    EXPECT_THROW(read_front_csv(::testing::TempDir() + "does_not_exist.csv"), InputError);
+    std::remove(no_header.c_str());
+    std::remove(backwards.c_str());
+}
+
+TEST(CompareFront, ExperimentalFrontSpeedIs1298) {
+    const auto e = martin_moyce();
+    const FrontMetrics m = compare_front(e, e);
+    EXPECT_NEAR(m.speed_exp, 1.298, 0.002);
+}
+
+TEST(CompareFront, ExperimentAgainstItselfHasNoError) {
+    const auto e = martin_moyce();
+    const FrontMetrics m = compare_front(e, e);
+    EXPECT_EQ(m.points, 13);  // 0.41 <= T <= 2.98
+    EXPECT_NEAR(m.speed_error, 0, 1e-12);
+    EXPECT_NEAR(m.raw_rms, 0, 1e-12);
+    EXPECT_NEAR(m.raw_max, 0, 1e-12);
+    EXPECT_DOUBLE_EQ(m.best_shift, 0);
+    EXPECT_NEAR(m.shifted_rms, 0, 1e-12);
+}
+
+TEST(CompareFront, RecoversTheGateLag) {
+    const auto e = martin_moyce();
+    const FrontMetrics m = compare_front(synthetic_run(e, 0.2, 1.0, 3.1), e);
+    EXPECT_NEAR(m.best_shift, 0.2, 0.002);
+    EXPECT_LT(m.shifted_rms, 1e-3);
+    EXPECT_GT(m.raw_rms, 0.05);  // a front that leads the experiment
+}
+
+TEST(CompareFront, ScaledFrontGivesTheScaleAsError) {
+    const auto e = martin_moyce();
+    const FrontMetrics m = compare_front(synthetic_run(e, 0.0, 1.1, 3.3), e);
+    EXPECT_NEAR(m.raw_rms, 0.1, 1e-6);
+    EXPECT_NEAR(m.raw_max, 0.1, 1e-6);
+    EXPECT_NEAR(m.speed_error, 0.1, 0.01);
+}
+
+TEST(CompareFront, ShortRunComparesOnlyTheRowsItCovers) {
+    const auto e = martin_moyce();
+    const FrontMetrics m = compare_front(synthetic_run(e, 0.0, 1.0, 2.0), e, 1.4, 2.0);
+    EXPECT_EQ(m.points, 7);  // 0.41 ... 1.98
+    EXPECT_NEAR(m.raw_rms, 0, 1e-12);
+    EXPECT_THROW(compare_front({{0, 1}, {0.2, 1.01}}, e), InputError);
+}
+
+TEST(CompareFront, RejectsUnorderedSimulation) {
+    const auto e = martin_moyce();
+    EXPECT_THROW(compare_front({{0, 1}, {2, 2}, {1, 3}, {3, 4}}, e), InputError);
+}
+
+constexpr double gap = 1e-3, nu = 1e-6, g = 2e-4;  // the shared README's check
+
+TEST(Poiseuille, StartsFromRest) {
+    const double u_max = poiseuille_peak(gap, nu, g);
+    for (int i = 0; i <= 20; ++i)
+        EXPECT_LT(std::abs(poiseuille_velocity(i * gap / 20, 0, gap, nu, g)), 1e-6 * u_max) << "i = " << i;
+}
+
+TEST(Poiseuille, AlmostSteadyAfterOneViscousTime) {
+    const double u_max = poiseuille_peak(gap, nu, g);
+    EXPECT_NEAR(poiseuille_velocity(gap / 2, gap * gap / nu, gap, nu, g) / u_max, 0.99995, 5e-6);
+}
+
+TEST(Poiseuille, SteadyProfileIsTheParabola) {
+    EXPECT_DOUBLE_EQ(poiseuille_peak(gap, nu, g), g * gap * gap / (8 * nu));
+    for (double y : {0.0, 0.1 * gap, 0.37 * gap, 0.5 * gap, gap}) {
+        const double parabola = g / (2 * nu) * y * (gap - y);
+        EXPECT_DOUBLE_EQ(poiseuille_velocity(y, INFINITY, gap, nu, g), parabola);
+        EXPECT_DOUBLE_EQ(poiseuille_velocity(y, -1, gap, nu, g), parabola);
+    }
+}
+
+TEST(Poiseuille, SolvesTheStartUpEquation) {
+    // u_t = nu u_yy + g by central differences, at an early time when the series matters.
+    const double t = 0.05 * gap * gap / nu, dt = 1e-4 * t, dy = 1e-3 * gap;
+    for (double y : {0.2 * gap, 0.5 * gap, 0.8 * gap}) {
+        const auto u = [&](double yy, double tt) { return poiseuille_velocity(yy, tt, gap, nu, g); };
+        const double u_t = (u(y, t + dt) - u(y, t - dt)) / (2 * dt);
+        const double u_yy = (u(y + dy, t) - 2 * u(y, t) + u(y - dy, t)) / (dy * dy);
+        EXPECT_LT(std::abs(u_t - nu * u_yy - g), 1e-4 * g) << "y = " << y;
+    }
+}
+
+TEST(Poiseuille, ProfileErrorIsNormalisedByThePeak) {
+    const double t = 0.1 * gap * gap / nu, u_max = poiseuille_peak(gap, nu, g);
+    std::vector<double> y, exact, off;
+    for (int i = 0; i <= 10; ++i) {
+        y.push_back(i * gap / 10);
+        exact.push_back(poiseuille_velocity(y.back(), t, gap, nu, g));
+        off.push_back(exact.back() + 0.02 * u_max);
+    }
+    EXPECT_NEAR(profile_l2_error(y, exact, t, gap, nu, g), 0, 1e-12);
+    EXPECT_NEAR(profile_l2_error(y, off, t, gap, nu, g), 0.02, 1e-9);
+    EXPECT_THROW(profile_l2_error(y, {1.0}, t, gap, nu, g), InputError);
+}
+
+TEST(FitLine, RecoversAnExactLineAndRejectsDegenerateInput) {
+    const LineFit f = fit_line({1000, 1001, 1002, 1003}, {-2, -4.5, -7, -9.5});
+    EXPECT_NEAR(f.slope, -2.5, 1e-9);
+    EXPECT_NEAR(f.intercept, 2498, 1e-6);
+    EXPECT_THROW(fit_line({1}, {2}), InputError);
+    EXPECT_THROW(fit_line({1, 1, 1}, {2, 3, 4}), InputError);
+    EXPECT_THROW(fit_line({1, 2}, {2}), InputError);
+}
+
+// Fluid particles on a square lattice of the given spacing, the first row at spacing/2 above y = 0.
+template <int D>
+void add_block(ParticleSet<D>& p, double spacing, const std::array<int, D>& n) {
+    int total = 1;
+    for (int a = 0; a < D; ++a) total *= n[a];
+    for (int k = 0; k < total; ++k) {
+        Vec<D> x;
+        int r = k;
+        for (int a = 0; a < D; ++a) {
+            x[a] = real((r % n[a] + 0.5) * spacing);
+            r /= n[a];
+        }
+        p.add(Kind::fluid, x, Vec<D>::zero(), 1, 1000);
+    }
+}
+
+// A fluid particle at rest on the given position.
+template <int D>
+void add_drop(ParticleSet<D>& p, const std::array<double, D>& x, Kind k = Kind::fluid) {
+    Vec<D> v;
+    for (int a = 0; a < D; ++a) v[a] = real(x[a]);
+    p.add(k, v, Vec<D>::zero(), 1, 1000);
+}
+
+TEST(DamBreakFront, IgnoresSprayAheadOfTheBlock2D) {
+    const double dx = 0.01;
+    ParticleSet<2> p;
+    add_block<2>(p, dx, {20, 40});
+    add_drop<2>(p, {0.5, 0.005});                            // lone drop on the floor
+    for (int i = 0; i < 3; ++i) add_drop<2>(p, {0.4 + 0.01 * i, 0.005});  // 2 neighbours each
+    add_drop<2>(p, {0.8, 0.005}, Kind::wall);                // walls never count
+    for (int i = 0; i < 4; ++i) add_drop<2>(p, {0.6 + 0.005 * i, 0.5});   // dense, but far above the floor
+    EXPECT_NEAR(dam_break_front(p, dx, 0.0), 0.195, 1e-6);
+}
+
+TEST(DamBreakFront, ClumpOfFourOnTheFloorCounts) {
+    const double dx = 0.01;
+    ParticleSet<2> p;
+    add_block<2>(p, dx, {20, 40});
+    for (int i = 0; i < 4; ++i) add_drop<2>(p, {0.4 + 0.01 * (i % 2), 0.005 + 0.01 * (i / 2)});
+    EXPECT_NEAR(dam_break_front(p, dx, 0.0), 0.41, 1e-6);
+    EXPECT_NEAR(dam_break_front(p, dx, 0.1), 0.195, 1e-6);  // below a raised floor: not in the layer
+}
+
+TEST(DamBreakFront, UsesTheGivenVerticalAxisIn3D) {
+    const double dx = 0.02;
+    ParticleSet<3> p;
+    add_block<3>(p, dx, {15, 6, 12});
+    add_drop<3>(p, {0.9, 0.05, 0.01});
+    for (int i = 0; i < 8; ++i)  // a 2x2x2 clump low in y, high in z
+        add_drop<3>(p, {0.6 + dx * (i % 2), 0.01 + dx * ((i / 2) % 2), 0.5 + dx * (i / 4)});
+    EXPECT_NEAR(dam_break_front(p, dx, 0.0), 0.29, 1e-6);
+    EXPECT_NEAR(dam_break_front(p, dx, 0.0, 1), 0.62, 1e-6);
+}
+
+TEST(DamBreakFront, NoFluidGivesNaNAndBadArgumentsThrow) {
+    ParticleSet<2> p;
+    p.add(Kind::wall, {{0, 0}}, {}, 1, 1000);
+    EXPECT_TRUE(std::isnan(dam_break_front(p, 0.01, 0.0)));
+    EXPECT_THROW(dam_break_front(p, 0.0, 0.0), InputError);
+    EXPECT_THROW(dam_break_front(p, 0.01, 0.0, 0), InputError);
+}
+
+TEST(DamBreakFront, LargeSetIsFast) {
+    // 250k particles: an O(N^2) search would take minutes here.
+    const double dx = 0.001;
+    ParticleSet<2> p;
+    add_block<2>(p, dx, {500, 500});
+    EXPECT_NEAR(dam_break_front(p, dx, 0.0), 0.4995, 1e-6);
+}
+
+TEST(FieldStats, SumsEnergiesOverFluidOnly) {
+    ParticleSet<2> p;
+    p.add(Kind::fluid, {{1, 2}}, {{3, 4}}, 2, 1010);     // |v| = 5
+    p.add(Kind::fluid, {{0, -1}}, {{0, 1}}, 0.5, 990);
+    p.add(Kind::wall, {{0, 100}}, {{100, 0}}, 10, 2000);
+    p.add(Kind::inlet_virtual, {{0, 50}}, {{50, 0}}, 10, 2000);
+    const FieldStats<2> s = field_stats(p, 1000, Vec<2, double>{{0, -9.81}});
+    EXPECT_EQ(s.fluid_count, 2u);
+    EXPECT_DOUBLE_EQ(s.total_mass, 2.5);
+    EXPECT_DOUBLE_EQ(s.max_speed, 5);
+    EXPECT_NEAR(s.max_density_deviation, 0.01, 1e-7);        // density is stored as float
+    EXPECT_DOUBLE_EQ(s.kinetic_energy, 0.5 * 2 * 25 + 0.5 * 0.5 * 1);
+    EXPECT_DOUBLE_EQ(s.potential_energy, 2 * 9.81 * 2 + 0.5 * 9.81 * -1);
+}
+
+TEST(FieldStats, ThreeDimensionsAndBadDensity) {
+    ParticleSet<3> p;
+    p.add(Kind::fluid, {{0, 0, 3}}, {{1, 2, 2}}, 4, 1000);  // |v| = 3
+    const FieldStats<3> s = field_stats(p, 1000, Vec<3, double>{{0, 0, -10}});
+    EXPECT_DOUBLE_EQ(s.kinetic_energy, 18);
+    EXPECT_DOUBLE_EQ(s.potential_energy, 120);
+    EXPECT_DOUBLE_EQ(s.max_density_deviation, 0);
+    EXPECT_THROW(field_stats(p, 0, Vec<3, double>{}), InputError);
+}
+
+}  // namespace
+}  // namespace sphcast

@@ -1,0 +1,219 @@
+// Whole-step properties of Simulation on small cases read from YAML text: mass is conserved,
+// fluid stays inside the walls, results do not depend on the thread count, and a uniformly
+// translating periodic block keeps its velocity (Galilean invariance).
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sphcast/case/reader.hpp"
+#include "sphcast/run/simulation.hpp"
+#include "sphcast/setup/box_setup.hpp"
+
+namespace sphcast {
+namespace {
+
+// A water column (0.06 x 0.12 m, dp = 4 mm: ~450 fluid and ~400 wall particles)
+// collapsing in a 0.16 m tank, so the front hits the far wall within the run.
+const std::string dam_2d =
+    "name: small_dam_2d\n"
+    "dimension: 2\n"
+    "particles: {spacing: 0.004}\n"
+    "fluid: {max_velocity: 2.0}\n"
+    "time: {end: 1.0, output_interval: 0.1}\n"
+    "geometry:\n"
+    "  fluid_boxes: [{min: [0, 0], max: [0.06, 0.12]}]\n"
+    "  wall_boxes: [{min: [0, 0], max: [0.16, 0.16], open: ['+y']}]\n";
+
+// The same in 3D, one tank width of 4 dp (~100 fluid, ~1800 wall particles).
+const std::string dam_3d =
+    "name: small_dam_3d\n"
+    "dimension: 3\n"
+    "particles: {spacing: 0.01}\n"
+    "fluid: {max_velocity: 2.0}\n"
+    "time: {end: 1.0, output_interval: 0.1}\n"
+    "geometry:\n"
+    "  fluid_boxes: [{min: [0, 0, 0], max: [0.04, 0.04, 0.08]}]\n"
+    "  wall_boxes: [{min: [0, 0, 0], max: [0.1, 0.04, 0.12], open: ['+z']}]\n";
+
+// Walls' inner surfaces of the tanks above, per axis; +y (2D) / +z (3D) is open.
+template <int D>
+struct Tank {
+    std::array<double, D> lo{}, hi{};
+};
+
+template <int D>
+struct CaseRun {
+    Case c;
+    ParticleSet<D> initial;
+    ParticleSet<D> final;
+    std::vector<std::size_t> initial_at, final_at;  // index of each id
+    double time = 0;
+    std::size_t steps = 0;
+};
+
+std::vector<std::size_t> index_by_id(const std::vector<std::uint32_t>& id) {
+    std::vector<std::size_t> at(id.size());
+    for (std::size_t k = 0; k < id.size(); ++k) at[id[k]] = k;
+    return at;
+}
+
+// Runs `steps` steps with `threads` OpenMP threads; `each_step` sees the state after each one.
+template <int D>
+CaseRun<D> run_case(const std::string& yaml, int steps, int threads,
+                const std::function<void(const ParticleSet<D>&)>& each_step = {}) {
+    CaseRun<D> r;
+    r.c = read_case_text(yaml, "test_simulation.yaml");
+    const Setup<D> setup = build_box_setup<D>(r.c);
+    r.initial = setup.particles;
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    Simulation<D> sim(r.c, setup.particles, setup.domain);
+    for (int s = 0; s < steps; ++s) {
+        sim.step(r.c.end_time);
+        if (each_step) each_step(sim.particles());
+        if (::testing::Test::HasFatalFailure()) break;  // one report, not one per remaining step
+    }
+    omp_set_num_threads(saved);
+    r.final = sim.particles();
+    r.time = sim.time();
+    r.steps = sim.steps();
+    r.initial_at = index_by_id(r.initial.id);
+    r.final_at = index_by_id(r.final.id);
+    return r;
+}
+
+template <int D>
+double total_mass(const ParticleSet<D>& p) {
+    double m = 0;
+    for (real x : p.mass) m += x;  // equal floats: the double sum is exact in any order
+    return m;
+}
+
+template <int D>
+void expect_mass_conserved(const CaseRun<D>& r) {
+    ASSERT_EQ(r.final.size(), r.initial.size());
+    EXPECT_EQ(r.final.count(Kind::fluid), r.initial.count(Kind::fluid));
+    EXPECT_EQ(total_mass(r.final), total_mass(r.initial));
+    for (std::size_t id = 0; id < r.initial.size(); ++id) {
+        EXPECT_EQ(r.final.mass[r.final_at[id]], r.initial.mass[r.initial_at[id]]) << "id " << id;
+        EXPECT_EQ(r.final.kind[r.final_at[id]], r.initial.kind[r.initial_at[id]]) << "id " << id;
+    }
+}
+
+// Checks after every step that each fluid particle is finite and inside the tank, more than
+// dp/4 from the first wall row (a particle that close has gone through the Eq. 9 repulsion;
+// the closest seen is 0.78 dp); records the largest x reached, to show the front hit the far wall.
+template <int D>
+std::function<void(const ParticleSet<D>&)> inside_tank(const Tank<D>& tank, int open_axis, double dp, double& max_x) {
+    return [&tank, open_axis, dp, &max_x](const ParticleSet<D>& p) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (!is_fluid(p.kind[i])) continue;
+            for (int a = 0; a < D; ++a) {
+                const double x = p.position[i][a];
+                ASSERT_TRUE(std::isfinite(x)) << "fluid id " << p.id[i];
+                ASSERT_GT(x, tank.lo[a] + dp / 4) << "fluid id " << p.id[i] << " at the -" << a << " wall";
+                if (a != open_axis) {
+                    ASSERT_LT(x, tank.hi[a] - dp / 4) << "fluid id " << p.id[i] << " at the +" << a << " wall";
+                }
+            }
+            max_x = std::max(max_x, double(p.position[i][0]));
+        }
+    };
+}
+
+TEST(SimulationDamBreak, MassConservedAndFluidStaysInTank2D) {
+    const Tank<2> tank{{0, 0}, {0.16, 0.16}};
+    double max_x = 0;
+    const CaseRun<2> r = run_case<2>(dam_2d, 1300, 1, inside_tank<2>(tank, 1, 0.004, max_x));
+    expect_mass_conserved(r);
+    EXPECT_GT(r.initial.count(Kind::fluid), 400u);
+    EXPECT_GT(max_x, 0.16 - 0.004) << "the front never reached the far wall by t = " << r.time;  // t = 0.12 s
+}
+
+TEST(SimulationDamBreak, MassConservedAndFluidStaysInTank3D) {
+    const Tank<3> tank{{0, 0, 0}, {0.1, 0.04, 0.12}};
+    double max_x = 0;
+    const CaseRun<3> r = run_case<3>(dam_3d, 200, 1, inside_tank<3>(tank, 2, 0.01, max_x));
+    expect_mass_conserved(r);
+    EXPECT_GT(r.initial.count(Kind::fluid), 90u);
+}
+
+// Each particle's sums run over its own neighbours in a fixed order and the reductions are
+// min/max, so 1 and 2 threads must agree bit for bit (MLS every 30 steps included).
+template <int D>
+void expect_thread_count_independent(const std::string& yaml, int steps) {
+    const CaseRun<D> one = run_case<D>(yaml, steps, 1), two = run_case<D>(yaml, steps, 2);
+    ASSERT_EQ(one.final.size(), two.final.size());
+    EXPECT_EQ(one.time, two.time);
+    EXPECT_EQ(one.steps, two.steps);
+    std::size_t moved = 0;
+    for (std::size_t id = 0; id < one.final.size(); ++id) {
+        const std::size_t i = one.final_at[id], j = two.final_at[id];
+        EXPECT_EQ(one.final.position[i], two.final.position[j]) << "id " << id;
+        EXPECT_EQ(one.final.velocity[i], two.final.velocity[j]) << "id " << id;
+        EXPECT_EQ(one.final.velocity_half[i], two.final.velocity_half[j]) << "id " << id;
+        EXPECT_EQ(one.final.density[i], two.final.density[j]) << "id " << id;
+        EXPECT_EQ(one.final.density_half[i], two.final.density_half[j]) << "id " << id;
+        moved += !(one.final.position[i] == one.initial.position[one.initial_at[id]]);
+    }
+    EXPECT_EQ(moved, one.final.count(Kind::fluid));  // the comparison is of a flow, not a still state
+}
+
+TEST(SimulationDeterminism, OneAndTwoThreadsAgreeBitForBit2D) { expect_thread_count_independent<2>(dam_2d, 300); }
+TEST(SimulationDeterminism, OneAndTwoThreadsAgreeBitForBit3D) { expect_thread_count_independent<3>(dam_3d, 100); }
+
+// Fluid filling a fully periodic box, moving uniformly, without gravity: every pair has
+// v_ij = 0 and the MLS filter reproduces the uniform density, so nothing may change but the
+// positions, which drift by v t modulo the box (more than one box length here).
+template <int D>
+std::string translating_block(const std::string& vector_zero, const std::string& corner, const std::string& velocity,
+                              const std::string& axes) {
+    return "name: translating_block\n"
+           "dimension: " + std::to_string(D) + "\n"
+           "particles: {spacing: 0.01}\n"
+           "fluid: {max_velocity: 0.5}\n"
+           "gravity: " + vector_zero + "\n"
+           "time: {end: 10.0, output_interval: 1.0}\n"
+           "domain: {periodic: " + axes + ", min: " + vector_zero + ", max: " + corner + "}\n"
+           "geometry:\n"
+           "  fluid_boxes: [{min: " + vector_zero + ", max: " + corner + ", velocity: " + velocity + "}]\n";
+}
+
+template <int D>
+void expect_uniform_translation(const std::string& yaml, const Vec<D, double>& v0, double box, int steps) {
+    const CaseRun<D> r = run_case<D>(yaml, steps, 1);
+    EXPECT_EQ(r.final.count(Kind::fluid), r.final.size());
+    EXPECT_GT(norm(v0) * r.time, box) << "the block should drift across the periodic boundary";
+    const double speed = norm(v0);
+    // Position: one float rounding of a coordinate below `box` per step.
+    const double position_tol = 2.0 * steps * 6e-8 * box;
+    for (std::size_t id = 0; id < r.final.size(); ++id) {
+        const std::size_t i = r.final_at[id], k = r.initial_at[id];
+        for (int a = 0; a < D; ++a) {
+            EXPECT_NEAR(r.final.velocity_half[i][a], v0[a], 1e-6 * speed) << "id " << id;
+            EXPECT_NEAR(r.final.velocity[i][a], v0[a], 1e-6 * speed) << "id " << id;
+            double drift = r.final.position[i][a] - (r.initial.position[k][a] + v0[a] * r.time);
+            drift -= box * std::round(drift / box);
+            EXPECT_NEAR(drift, 0.0, position_tol) << "id " << id << ", axis " << a;
+        }
+        EXPECT_NEAR(r.final.density[i], 1000.0, 1e-6 * 1000) << "id " << id;
+    }
+}
+
+TEST(SimulationGalilean, UniformTranslationInPeriodicBoxKeepsVelocity2D) {
+    const std::string yaml = translating_block<2>("[0, 0]", "[0.1, 0.1]", "[0.3, -0.2]", "[x, y]");
+    expect_uniform_translation<2>(yaml, Vec<2, double>{{0.3, -0.2}}, 0.1, 400);
+}
+
+TEST(SimulationGalilean, UniformTranslationInPeriodicBoxKeepsVelocity3D) {
+    const std::string yaml = translating_block<3>("[0, 0, 0]", "[0.09, 0.09, 0.09]", "[0.3, -0.2, 0.1]", "[x, y, z]");
+    expect_uniform_translation<3>(yaml, Vec<3, double>{{0.3, -0.2, 0.1}}, 0.09, 300);
+}
+
+}  // namespace
+}  // namespace sphcast

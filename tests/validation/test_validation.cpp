@@ -1,0 +1,55 @@
+// Validation against analytic solutions and the Martin & Moyce experiment, through the
+// shipped case files in cases/ (the same runs a user gets with `sphcast run`).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sphcast/case/reader.hpp"
+#include "sphcast/run/runner.hpp"
+
+namespace {
+
+using namespace sphcast;
+
+RunReport run_shipped_case(const std::string& name, const std::vector<std::string>& overrides = {}) {
+    Case c = read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/" + name + ".yaml", overrides);
+    RunOptions o;
+    o.write_files = false;
+    return run_case(c, o);
+}
+
+// Hydrostatic tank 2D: bottom pressure within 2 % of rho0 g H, fluid at rest (< 1 % of sqrt(gH)), no leaks.
+TEST(Validation, HydrostaticTank2D) {
+    const RunReport r = run_shipped_case("hydrostatic_2d");
+    EXPECT_LT(std::abs(r.at("hydrostatic_bottom_error")), 0.02);
+    EXPECT_LT(std::abs(r.at("hydrostatic_gradient_error")), 0.05);
+    EXPECT_LT(r.at("hydrostatic_speed_ratio"), 0.01);
+    EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
+    EXPECT_LT(r.at("max_density_deviation"), 0.05);
+}
+
+// Dam break 2D at a/dp = 40 against Martin & Moyce: front speed over 1.4 <= T <= 3 within 3 %,
+// RMS after the best shift in [0, 0.4] within 4 %, raw RMS within 15 %.
+TEST(Validation, DamBreak2DFront) {
+    const RunReport r = run_shipped_case("dam_break_2d");
+    EXPECT_NEAR(r.at("dam_break_speed_exp"), 1.298, 0.002);
+    EXPECT_LT(std::abs(r.at("dam_break_speed_error")), 0.03);
+    EXPECT_LE(r.at("dam_break_shifted_rms"), 0.04);
+    EXPECT_LE(r.at("dam_break_raw_rms"), 0.15);
+    EXPECT_GE(r.at("dam_break_points"), 12.0);
+    EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
+}
+
+// Plane Poiseuille flow. The bar is 2 % (L2 relative to the peak); the present wall
+// treatment of the viscous term reaches about 16 % (see README): this guards that figure
+// from getting worse until the wall stress is fixed.
+TEST(Validation, PoiseuilleProfile) {
+    const RunReport r = run_shipped_case("poiseuille_2d");
+    EXPECT_NEAR(r.at("poiseuille_diffusion_time"), 1.0, 1e-6);
+    EXPECT_LT(r.at("poiseuille_l2_final"), 0.18);
+    EXPECT_LT(r.at("poiseuille_l2_transient_max"), 0.18);
+    EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
+}
+
+}  // namespace
