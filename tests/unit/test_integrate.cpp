@@ -4,10 +4,12 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
 #include <string>
+#include <utility>
 
 #include "sphcast/integrate/leapfrog.hpp"
 #include "sphcast/particles/particle_set.hpp"
@@ -49,24 +51,27 @@ double run(ParticleSet<D>& p, const StepRule& dt_of, double t_end, Rates&& rates
     return t;
 }
 
-// x(t) = sin(omega t) / omega * omega = sin(omega t): x = 0, v = omega at t = 0. At one period
-// x = 0 again, so the position error there is the phase error omega^3 dt^2 T / 24, second
-// order (the amplitude error would only enter at fourth order through cos of the phase).
-double oscillator_error(const StepRule& dt_of) {
+// x = 0, v = omega at t = 0, so x(t) = sin(omega t). At one period x = 0 again and the
+// position error there is the phase error, omega^3 dt^2 T / 24 for a fixed step: second order
+// (the amplitude error would only enter at fourth order, through cos of the phase).
+// Returns the error and the largest step taken.
+std::pair<double, double> oscillator_error(const StepRule& dt_of) {
     ParticleSet<1> p;
     p.add(Kind::fluid, Vec<1>{{0}}, Vec<1>{{real(omega)}}, 1, 1000);
-    run(p, dt_of, period, [](ParticleSet<1>& q, double) { q.acceleration[0][0] = real(-omega * omega * q.position[0][0]); });
-    return std::abs(double(p.position[0][0]) - std::sin(omega * period));
+    double dt_max = 0;
+    const StepRule tracked = [&](double t) { const double dt = dt_of(t); dt_max = std::max(dt_max, dt); return dt; };
+    run(p, tracked, period, [](ParticleSet<1>& q, double) { q.acceleration[0][0] = real(-omega * omega * q.position[0][0]); });
+    return {std::abs(double(p.position[0][0]) - std::sin(omega * period)), dt_max};
 }
 
-// Errors for base steps T/n, T/2n, T/4n: each halving must divide the error by 4 (3.5-4.5).
+// Errors for base steps T/n, T/2n, T/4n: each halving must divide the error by 4 (3.5-4.5),
+// and the error must stay below the fixed-step phase error of the largest step (+10%).
 void expect_second_order(const std::function<StepRule(double)>& rule, int n, const std::string& what) {
     double previous = 0;
     for (int k = 0; k < 3; ++k) {
-        const double base = period / (n << k);
-        const double e = oscillator_error(rule(base));
+        const auto [e, dt_max] = oscillator_error(rule(period / (n << k)));
         ::testing::Test::RecordProperty(what + "_error_n" + std::to_string(n << k), std::to_string(e));
-        EXPECT_LT(e, 15 * base * base) << what;  // omega^3 T / 24 = 10.3, times the dt variation
+        EXPECT_LT(e, 1.1 * std::pow(omega, 3) * period * dt_max * dt_max / 24) << what << ": dt_max " << dt_max;
         if (k > 0) {
             const double ratio = previous / e;
             ::testing::Test::RecordProperty(what + "_ratio_" + std::to_string(k), std::to_string(ratio));

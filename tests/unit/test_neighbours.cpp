@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "sphcast/core/error.hpp"

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <random>
-#include <vector>
 
 #include "sphcast/integrate/time_step.hpp"
 #include "sphcast/neighbours/cell_grid.hpp"

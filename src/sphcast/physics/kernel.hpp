@@ -25,16 +25,16 @@ struct CubicSplineKernel {
 
     // W(R, h) with R = r / h, Eq. 4.
     real value(real r) const {
+        if (r >= 2 * h) return 0;  // tested on r: inv_h is rounded, so R can fall just short of 2
         const real R = r * inv_h;
-        if (R >= 2) return 0;
         if (R >= 1) { const real s = 2 - R; return alpha * s * s * s * real(1.0 / 6.0); }
         return alpha * (real(2.0 / 3.0) - R * R + real(0.5) * R * R * R);
     }
 
     // dW/dr divided by r, so that grad_i W_ij = x_ij * dwdr_over_r(r) with x_ij = x_i - x_j.
     real dwdr_over_r(real r) const {
+        if (r >= 2 * h) return 0;
         const real R = r * inv_h;
-        if (R >= 2) return 0;
         const real scale = alpha * inv_h * inv_h;  // d/dr = (1/h) d/dR, and divide by r = R h
         if (R >= 1) { const real s = 2 - R; return -real(0.5) * s * s * scale / R; }
         return (-2 + real(1.5) * R) * scale;
