@@ -67,7 +67,7 @@ template <int D>
 void print_check(const sphcast::Case& c) {
     auto s = sphcast::build_box_setup<D>(c);
     const double n = double(s.particles.size());
-    const double h = c.h(), g = std::hypot(c.gravity[0], c.gravity[1], c.gravity[2]);
+    const double h = c.h(), g = c.gravity_magnitude();
     const double dt_c = c.cfl_factor * h / c.c0();
     const double dt_f = g > 0 ? c.force_factor * std::sqrt(h / g) : INFINITY;
     const double dt_v = c.viscosity > 0 ? c.viscous_factor * h * h / c.kinematic_viscosity() : INFINITY;

@@ -3,6 +3,7 @@
 // The defaults live in the schema table (case/schema.cpp), not here: this struct holds
 // the resolved values that the reader writes.
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -114,6 +115,9 @@ struct Case {
     double c0() const { return sound_speed > 0 ? sound_speed : 10.0 * max_velocity; }
     double tait_b() const { return density * c0() * c0() / gamma; }  // B = rho0 c0^2 / gamma, Eq. 8
     double kinematic_viscosity() const { return viscosity / density; }
+    double gravity_magnitude() const {
+        return std::sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] + gravity[2] * gravity[2]);
+    }
 };
 
 }  // namespace sphcast

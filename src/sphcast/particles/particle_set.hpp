@@ -18,6 +18,8 @@ enum class Kind : std::uint8_t {
 
 inline bool is_fluid(Kind k) { return k == Kind::fluid; }
 inline bool is_wall(Kind k) { return k == Kind::wall; }
+// Kinds whose density enters the SPH density estimates (Eq. 5, Eq. 16).
+inline bool takes_part_in_density(Kind k) { return k == Kind::fluid || k == Kind::inlet_virtual; }
 
 template <int D>
 struct ParticleSet {

@@ -14,8 +14,6 @@
 
 namespace sphcast {
 
-inline bool takes_part_in_density(Kind k) { return k == Kind::fluid || k == Kind::inlet_virtual; }
-
 // Solves A x = e_1 for the (D+1)x(D+1) moment matrix by Gaussian elimination with partial
 // pivoting; returns false where A is (near) singular, e.g. a particle with too few neighbours.
 template <int N>

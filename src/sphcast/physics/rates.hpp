@@ -15,7 +15,6 @@
 #include "sphcast/physics/equation_of_state.hpp"
 #include "sphcast/physics/kernel.hpp"
 #include "sphcast/physics/lennard_jones.hpp"
-#include "sphcast/physics/mls.hpp"
 #include "sphcast/physics/momentum.hpp"
 #include "sphcast/physics/strain_rate.hpp"
 #include "sphcast/physics/xsph.hpp"

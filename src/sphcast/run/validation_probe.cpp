@@ -7,13 +7,10 @@
 #include "sphcast/analysis/hydrostatic.hpp"
 #include "sphcast/analysis/poiseuille.hpp"
 #include "sphcast/core/error.hpp"
+#include "sphcast/setup/box_setup.hpp"
 
 namespace sphcast {
 namespace {
-
-double gravity_norm(const Case& c) {
-    return std::sqrt(c.gravity[0] * c.gravity[0] + c.gravity[1] * c.gravity[1] + c.gravity[2] * c.gravity[2]);
-}
 
 const WallBoxSpec& tank_of(const Case& c) {
     if (c.wall_boxes.empty())
@@ -26,7 +23,7 @@ const WallBoxSpec& tank_of(const Case& c) {
 template <int D>
 class HydrostaticProbe : public ValidationProbe<D> {
 public:
-    explicit HydrostaticProbe(const Case& c) : c_(c), tank_(tank_of(c)), g_(gravity_norm(c)) {}
+    explicit HydrostaticProbe(const Case& c) : c_(c), tank_(tank_of(c)), g_(c.gravity_magnitude()) {}
 
     void sample(double time, const ParticleSet<D>& p) override {
         if (time < c_.start_time + 0.75 * (c_.end_time - c_.start_time)) return;
@@ -88,7 +85,7 @@ template <int D>
 class DamBreakProbe : public ValidationProbe<D> {
 public:
     explicit DamBreakProbe(const Case& c)
-        : c_(c), tank_(tank_of(c)), a_(c.validation.column_width), g_(gravity_norm(c)) {
+        : c_(c), tank_(tank_of(c)), a_(c.validation.column_width), g_(c.gravity_magnitude()) {
         if (!(a_ > 0)) throw InputError(c.source_file + ": validation.column_width must be > 0 for a dam break");
         if (c.validation.data.empty()) throw InputError(c.source_file + ": validation.data (the T,Z front CSV) is required for a dam break");
         experiment_ = read_front_csv(c.validation.data);
@@ -114,8 +111,6 @@ public:
         f["dam_break_shifted_rms"] = m.shifted_rms;
         f["dam_break_points"] = m.points;
     }
-
-    const std::vector<FrontSample>& front() const { return front_; }
 
 private:
     const Case& c_;
@@ -187,8 +182,7 @@ std::size_t particles_outside_walls(const Case& c, const ParticleSet<D>& p) {
         for (int a = 0; a < D; ++a) {
             if (c.periodic[a]) continue;
             const double x = p.position[i][a];
-            const bool top_open = a == D - 1 && std::find(box.open.begin(), box.open.end(), "+" + std::string(1, "xyz"[a])) != box.open.end();
-            out = out || x <= box.min[a] || (!top_open && x >= box.max[a]);
+            out = out || (x <= box.min[a] && !face_open(box, a, -1)) || (x >= box.max[a] && !face_open(box, a, +1));
         }
         n += out;
     }

@@ -23,8 +23,8 @@ public:
 template <int D>
 std::unique_ptr<ValidationProbe<D>> make_validation_probe(const Case& c);
 
-// Fluid particles outside the first wall box (its open faces count as outside only
-// beyond the box's far side along gravity): zero for a watertight set-up.
+// Fluid particles beyond a closed face of the first wall box (fluid above an open lid is
+// not lost): zero for a watertight set-up.
 template <int D>
 std::size_t particles_outside_walls(const Case& c, const ParticleSet<D>& p);
 

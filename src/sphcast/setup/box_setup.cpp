@@ -33,6 +33,13 @@ Vec<D> to_vec(const std::array<double, 3>& a) {
     return v;
 }
 
+template <int D>
+Vec<D> lattice_point(const std::array<AxisLattice, D>& lat, const std::array<int, D>& k) {
+    Vec<D> x;
+    for (int a = 0; a < D; ++a) x[a] = real(lat[a].at(k[a]));
+    return x;
+}
+
 // Calls f(k) for every integer lattice index vector in [lo, hi] per axis.
 template <int D, typename F>
 void for_each_index(const std::array<int, D>& lo, const std::array<int, D>& hi, F&& f) {
@@ -43,13 +50,6 @@ void for_each_index(const std::array<int, D>& lo, const std::array<int, D>& hi, 
         while (a < D && ++k[a] > hi[a]) { k[a] = lo[a]; ++a; }
         if (a == D) return;
     }
-}
-
-bool face_open(const WallBoxSpec& box, int axis, int side) {
-    const std::string name = std::string(side < 0 ? "-" : "+") + axis_name(axis);
-    for (const auto& f : box.open)
-        if (f == name) return true;
-    return false;
 }
 
 template <int D>
@@ -71,9 +71,7 @@ void add_wall_box(ParticleSet<D>& p, const WallBoxSpec& box, const Case& c, int 
             wall = (k[a] <= 0 && !face_open(box, a, -1)) || (k[a] >= lat[a].n && !face_open(box, a, +1));
         }
         if (!wall) return;
-        Vec<D> x;
-        for (int a = 0; a < D; ++a) x[a] = real(lat[a].at(k[a]));
-        p.add(Kind::wall, x, Vec<D>{}, mass, real(c.density));
+        p.add(Kind::wall, lattice_point<D>(lat, k), Vec<D>{}, mass, real(c.density));
     });
 }
 
@@ -91,9 +89,7 @@ void add_wall_plane(ParticleSet<D>& p, const WallPlaneSpec& plane, const Case& c
         hi[a] = c.periodic[a] ? lat[a].n - 1 : lat[a].n;
     }
     for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
-        Vec<D> x;
-        for (int a = 0; a < D; ++a) x[a] = real(lat[a].at(k[a]));
-        p.add(Kind::wall, x, Vec<D>{}, mass, real(c.density));
+        p.add(Kind::wall, lattice_point<D>(lat, k), Vec<D>{}, mass, real(c.density));
     });
 }
 
@@ -107,9 +103,7 @@ void add_fluid_box(ParticleSet<D>& p, const FluidBoxSpec& box, const Case& c, re
     }
     const Vec<D> v = to_vec<D>(box.velocity);
     for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
-        Vec<D> x;
-        for (int a = 0; a < D; ++a) x[a] = real(lat[a].at(k[a]));
-        p.add(Kind::fluid, x, v, mass, real(c.density));
+        p.add(Kind::fluid, lattice_point<D>(lat, k), v, mass, real(c.density));
     });
 }
 
@@ -164,6 +158,13 @@ void set_hydrostatic_density(ParticleSet<D>& p, const Case& c) {
 }
 
 }  // namespace
+
+bool face_open(const WallBoxSpec& box, int axis, int side) {
+    const std::string name = std::string(side < 0 ? "-" : "+") + axis_name(axis);
+    for (const auto& f : box.open)
+        if (f == name) return true;
+    return false;
+}
 
 int wall_layer_count(const Case& c) {
     if (c.wall_layers > 0) return c.wall_layers;

@@ -24,4 +24,7 @@ int wall_layer_count(const Case& c);
 template <int D>
 Domain<D> domain_of(const Case& c);
 
+// Whether the face of `box` normal to `axis` on `side` (-1 or +1) is listed in its `open` faces.
+bool face_open(const WallBoxSpec& box, int axis, int side);
+
 }  // namespace sphcast
