@@ -41,14 +41,14 @@ TEST(Validation, DamBreak2DFront) {
     EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
 }
 
-// Plane Poiseuille flow. The bar is 2 % (L2 relative to the peak); the present wall
-// treatment of the viscous term reaches about 16 % (see README): this guards that figure
-// from getting worse until the wall stress is fixed.
+// Plane Poiseuille flow (Morris et al. 1997 set-up): the velocity profile within 2 % (L2,
+// relative to the peak) of the start-up series at every output from nu t / L^2 = 0.01 on,
+// and of the steady parabola at nu t / L^2 = 1.
 TEST(Validation, PoiseuilleProfile) {
     const RunReport r = run_shipped_case("poiseuille_2d");
     EXPECT_NEAR(r.at("poiseuille_diffusion_time"), 1.0, 1e-6);
-    EXPECT_LT(r.at("poiseuille_l2_final"), 0.18);
-    EXPECT_LT(r.at("poiseuille_l2_transient_max"), 0.18);
+    EXPECT_LT(r.at("poiseuille_l2_final"), 0.02);
+    EXPECT_LT(r.at("poiseuille_l2_transient_max"), 0.02);
     EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
 }
 

@@ -43,12 +43,17 @@ struct ParticleSet {
 
     std::vector<real> mass;
     std::vector<Kind> kind;
+    // Wall geometry, zero for other kinds: the unit normal of the wall surface pointing into
+    // the fluid, and how far behind that surface the particle sits (0 on the surface).
+    // No-slip walls extrapolate the fluid velocity with them (physics/no_slip.hpp).
+    std::vector<V> wall_normal;
+    std::vector<real> wall_depth;
     std::vector<std::uint32_t> id;  // stable identity across the cell sort
 
     std::size_t size() const { return position.size(); }
 
     // Appends one particle at rest-state density; returns its index.
-    std::size_t add(Kind k, const V& x, const V& v, real m, real rho) {
+    std::size_t add(Kind k, const V& x, const V& v, real m, real rho, const V& normal = V{}, real depth = 0) {
         position.push_back(x);
         velocity_half.push_back(v);
         density_half.push_back(rho);
@@ -61,6 +66,8 @@ struct ParticleSet {
         strain_rate.push_back(SymTensor<D>{});
         mass.push_back(m);
         kind.push_back(k);
+        wall_normal.push_back(normal);
+        wall_depth.push_back(depth);
         id.push_back(static_cast<std::uint32_t>(id.size()));
         return position.size() - 1;
     }
@@ -76,7 +83,7 @@ struct ParticleSet {
     void for_each_field(F&& f) {
         f(position); f(velocity_half); f(density_half); f(velocity); f(density); f(pressure);
         f(acceleration); f(density_rate); f(xsph_velocity); f(strain_rate);
-        f(mass); f(kind); f(id);
+        f(mass); f(kind); f(wall_normal); f(wall_depth); f(id);
     }
 
     // Bytes held per particle by the fields above (capacity, not just size).

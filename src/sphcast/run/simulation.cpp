@@ -7,6 +7,7 @@
 #include "sphcast/core/error.hpp"
 #include "sphcast/integrate/leapfrog.hpp"
 #include "sphcast/physics/mls.hpp"
+#include "sphcast/physics/no_slip.hpp"
 
 namespace sphcast {
 
@@ -65,6 +66,7 @@ void Simulation<D>::step(double t_limit) {
     density_deviation_ = measure_density_deviation();
     max_density_deviation_ = std::max(max_density_deviation_, density_deviation_);
 
+    if (model_.no_slip) no_slip_wall_velocities(p_, grid_, model_.kernel, real(0.5) * model_.lj.r0, sees_fluid_);
     density_and_strain_rates(p_, grid_, model_);
     const StepLimits limits = accelerations(p_, grid_, model_);
     const double h = model_.kernel.h;

@@ -1,6 +1,7 @@
 #pragma once
 // One SPH run in memory: owns the particles and advances them step by step.
-// Each step: sort into cells, predict (Eq. 11), MLS every N steps (Eqs. 16-20), the two
+// Each step: sort into cells, predict (Eq. 11), MLS every N steps (Eqs. 16-20), the no-slip
+// wall velocities (physics/no_slip.hpp), the two
 // gather passes (Eqs. 5-9, 21), the time step (Eqs. 14-15) and the leapfrog update (Eq. 12).
 #include <cstddef>
 
@@ -46,6 +47,7 @@ private:
     TimeStepFactors factors_;
     CellGrid<D> grid_;
     ParticleSet<D> p_;
+    std::vector<char> sees_fluid_;  // scratch of the no-slip wall pass
     double time_ = 0;
     double dt_prev_ = 0;
     std::size_t steps_ = 0;

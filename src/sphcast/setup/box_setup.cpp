@@ -64,19 +64,32 @@ void add_wall_box(ParticleSet<D>& p, const WallBoxSpec& box, const Case& c, int 
         hi[a] = periodic ? lat[a].n - 1 : lat[a].n + (face_open(box, a, +1) ? 0 : behind);
     }
     for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
-        // A node is a wall node if it lies on or behind a closed face.
+        // A node is a wall node if it lies on or behind a closed face. Its normal points from
+        // it to the nearest point of the box surface (on the surface: the faces' mean normal).
         bool wall = false;
-        for (int a = 0; a < D && !wall; ++a) {
+        Vec<D> behind_dir{}, face_dir{};
+        double depth2 = 0;
+        for (int a = 0; a < D; ++a) {
             if (c.periodic[a]) continue;
-            wall = (k[a] <= 0 && !face_open(box, a, -1)) || (k[a] >= lat[a].n && !face_open(box, a, +1));
+            int beyond = -1, inward = 0;
+            if (k[a] <= 0 && !face_open(box, a, -1)) { beyond = -k[a]; inward = 1; }
+            else if (k[a] >= lat[a].n && !face_open(box, a, +1)) { beyond = k[a] - lat[a].n; inward = -1; }
+            if (beyond < 0) continue;
+            wall = true;
+            face_dir[a] = real(inward);
+            behind_dir[a] = real(inward * beyond);
+            depth2 += std::pow(beyond * lat[a].step, 2);
         }
         if (!wall) return;
-        p.add(Kind::wall, lattice_point<D>(lat, k), Vec<D>{}, mass, real(c.density));
+        const Vec<D> dir = depth2 > 0 ? behind_dir : face_dir;
+        p.add(Kind::wall, lattice_point<D>(lat, k), Vec<D>{}, mass, real(c.density), dir * (1 / norm(dir)),
+              real(std::sqrt(depth2)));
     });
 }
 
 template <int D>
 void add_wall_plane(ParticleSet<D>& p, const WallPlaneSpec& plane, const Case& c, int rows, real mass) {
+    const Vec<D> normal = Vec<D>::unit(plane.axis) * real(plane.fluid_side);
     std::array<AxisLattice, D> lat;
     std::array<int, D> lo{}, hi{};
     for (int a = 0; a < D; ++a) {
@@ -89,7 +102,8 @@ void add_wall_plane(ParticleSet<D>& p, const WallPlaneSpec& plane, const Case& c
         hi[a] = c.periodic[a] ? lat[a].n - 1 : lat[a].n;
     }
     for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
-        p.add(Kind::wall, lattice_point<D>(lat, k), Vec<D>{}, mass, real(c.density));
+        p.add(Kind::wall, lattice_point<D>(lat, k), Vec<D>{}, mass, real(c.density), normal,
+              real(k[plane.axis] * c.spacing));
     });
 }
 
@@ -125,7 +139,7 @@ ParticleSet<D> drop_fluid_on_walls(ParticleSet<D> p, const Case& c, const Domain
     for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
     ParticleSet<D> out;
     for (std::size_t i : by_id)
-        if (keep[i]) out.add(p.kind[i], p.position[i], p.velocity[i], p.mass[i], p.density[i]);
+        if (keep[i]) out.add(p.kind[i], p.position[i], p.velocity[i], p.mass[i], p.density[i], p.wall_normal[i], p.wall_depth[i]);
     return out;
 }
 
