@@ -7,13 +7,8 @@ particles:
 fluid:
   max_velocity: 1.4         # sqrt(2 g H)
 time:
-  end: 2.0
+  end: 1.0
   output_interval: 0.05
-numerics:
-  artificial_viscosity:
-    alpha: 0.3              # damps the acoustic ringing of the start
-  mls:
-    enabled: false          # MLS every 30 steps makes this tank's pressure creep up (see README)
 geometry:
   fluid_boxes:
     - min: [0, 0]

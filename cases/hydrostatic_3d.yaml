@@ -2,17 +2,12 @@
 name: hydrostatic_3d
 dimension: 3
 particles:
-  spacing: 0.005            # H / 10
+  spacing: 0.0025           # H / 20
 fluid:
   max_velocity: 1.0         # sqrt(2 g H)
 time:
-  end: 0.6
-  output_interval: 0.03
-numerics:
-  artificial_viscosity:
-    alpha: 0.3              # damps the acoustic ringing of the start
-  mls:
-    enabled: false          # MLS every 30 steps makes this tank's pressure creep up (see README)
+  end: 0.3                  # the column starts hydrostatic; 15 periods of its acoustic mode
+  output_interval: 0.015
 geometry:
   fluid_boxes:
     - min: [0, 0, 0]

@@ -26,7 +26,17 @@ TEST(Validation, HydrostaticTank2D) {
     EXPECT_LT(std::abs(r.at("hydrostatic_gradient_error")), 0.05);
     EXPECT_LT(r.at("hydrostatic_speed_ratio"), 0.01);
     EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
-    EXPECT_LT(r.at("max_density_deviation"), 0.05);
+    EXPECT_LT(r.at("max_density_deviation"), 0.01);
+}
+
+// Hydrostatic tank 3D at H/dp = 20, the same bars.
+TEST(Validation, HydrostaticTank3D) {
+    const RunReport r = run_shipped_case("hydrostatic_3d");
+    EXPECT_LT(std::abs(r.at("hydrostatic_bottom_error")), 0.02);
+    EXPECT_LT(std::abs(r.at("hydrostatic_gradient_error")), 0.05);
+    EXPECT_LT(r.at("hydrostatic_speed_ratio"), 0.01);
+    EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
+    EXPECT_LT(r.at("max_density_deviation"), 0.01);
 }
 
 // Dam break 2D at a/dp = 40 against Martin & Moyce: front speed over 1.4 <= T <= 3 within 3 %,
@@ -39,6 +49,7 @@ TEST(Validation, DamBreak2DFront) {
     EXPECT_LE(r.at("dam_break_raw_rms"), 0.15);
     EXPECT_GE(r.at("dam_break_points"), 12.0);
     EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
+    EXPECT_LT(r.at("max_density_deviation"), 0.01);  // Eq. 8: B chosen for <= 1 %
 }
 
 // Plane Poiseuille flow (Morris et al. 1997 set-up): the velocity profile within 2 % (L2,

@@ -86,6 +86,7 @@ struct Case {
 
     // walls
     WallSlip wall_slip = WallSlip::no_slip;
+    bool wall_pressure = true;     // walls carry the fluid's extrapolated pressure
     double lj_strength = 1.0;      // D = lj_strength * max_velocity^2, Eq. 9
     double lj_r0_ratio = 1.0;      // r0 / dp
     int lj_n1 = 12;

@@ -1,7 +1,7 @@
 #pragma once
 // The two gather passes of a step. Each particle sums over its own neighbours and writes only
 // its own fields, so the result is the same for any number of threads.
-//   pass 1: pressure (Eq. 8), density rate (Eq. 5) and shear strain rate (for Eq. 6);
+//   pass 1: density rate (Eq. 5) and shear strain rate (for Eq. 6);
 //   pass 2: accelerations (Eqs. 6, 7, 9 and body force), XSPH (Eq. 21) and the time-step limits (Eq. 14).
 #include <algorithm>
 #include <cmath>
@@ -31,6 +31,7 @@ struct PhysicsModel {
     real av_beta = 0;
     real xsph_epsilon = 0;
     bool no_slip = true;
+    bool wall_pressure = true;  // walls push with their extrapolated pressure (physics/wall_pressure.hpp)
     LennardJonesWall lj;
     Vec<D> gravity{};
 
@@ -59,13 +60,14 @@ void density_and_strain_rate(ParticleSet<D>& p, const CellGrid<D>& grid, const P
         const Vec<D> grad_w = m.kernel.gradient(x_ij, std::sqrt(r2));
         const Vec<D> v_ji = p.velocity[j] - vi;
         if (fluid_i && takes_part_in_density(kj)) drho += continuity_density_rate(p.mass[j], -v_ji, grad_w);  // Eq. 5
+        // Walls that push with pressure also compress the fluid approaching them (at rest: v_j = 0).
+        if (fluid_i && is_wall(kj) && m.wall_pressure) drho += continuity_density_rate(p.mass[j], vi, grad_w);
         if (is_fluid(kj) || m.shears_with(kj))
             strain_rate_accumulate(eps, divergence, p.mass[j] / p.density[j], v_ji, grad_w);
     });
     strain_rate_finish(eps, divergence);
     p.strain_rate[i] = eps;
     p.density_rate[i] = drho;
-    p.pressure[i] = fluid_i ? m.eos.tait_pressure(p.density[i]) : 0;
 }
 
 template <int D>
@@ -96,11 +98,14 @@ StepLimits acceleration_of(ParticleSet<D>& p, const CellGrid<D>& grid, const Phy
         const Kind kj = p.kind[j];
         if (PhysicsModel<D>::repels(kj)) acc += lennard_jones_wall_force(m.lj, x_ij, r2);  // Eq. 9
         const bool fluid_j = is_fluid(kj) || kj == Kind::inlet_virtual;
-        if (!fluid_j && !m.shears_with(kj)) return;
+        const bool shear = fluid_j || m.shears_with(kj);
+        const bool wall_push = is_wall(kj) && m.wall_pressure;
+        if (!shear && !wall_push) return;
         const real r = std::sqrt(r2);
         const Vec<D> grad_w = m.kernel.gradient(x_ij, r);
         const real rho_j = p.density[j];
-        acc += viscous_acceleration(p.mass[j], mu_i, eps_i, m.viscosity / (rho_j * rho_j), p.strain_rate[j], grad_w);  // Eq. 6
+        if (shear) acc += viscous_acceleration(p.mass[j], mu_i, eps_i, m.viscosity / (rho_j * rho_j), p.strain_rate[j], grad_w);  // Eq. 6
+        if (wall_push) acc += pressure_acceleration(p.mass[j], p_i, p.pressure[j] / (rho_j * rho_j), real(0), grad_w);  // Eq. 6
         if (!fluid_j) return;
         const Vec<D> v_ij = vi - p.velocity[j];
         const real phi = approach_rate(h, v_ij, x_ij, r2);

@@ -83,14 +83,15 @@ public:
         const OutputClock clock(c_);
         const auto t0 = std::chrono::steady_clock::now();
         auto last_note = t0;
-        output(sim, probe.get());
+        output(sim);
         double next = clock.next_after(sim.time());
         std::size_t particle_steps = 0;
         while (sim.time() < c_.end_time * (1 - 1e-12)) {
             sim.step(next);
             particle_steps += sim.particles().size();
+            if (probe) probe->sample(sim.time(), sim.particles());
             if (sim.time() >= next * (1 - 1e-12)) {
-                output(sim, probe.get());
+                output(sim);
                 next = clock.next_after(sim.time());
             }
             const auto now = std::chrono::steady_clock::now();
@@ -124,13 +125,12 @@ public:
     }
 
 private:
-    void output(Simulation<D>& sim, ValidationProbe<D>* probe) {
+    void output(Simulation<D>& sim) {
         const auto& p = sim.particles();
         const FieldStats<D> s = field_stats(p, c_.density, gravity_of<D>(c_));
         series_.add_row({sim.time(), sim.last_dt(), double(sim.steps()), double(p.size()), double(s.fluid_count),
                          s.total_mass, s.kinetic_energy, s.potential_energy, s.kinetic_energy + s.potential_energy,
                          sim.density_deviation(), s.max_speed});
-        if (probe) probe->sample(sim.time(), p);
         if (!o_.write_files) return;
         series_.write(o_.out_dir / "series.csv");
         if (!c_.write_vtu) return;

@@ -8,6 +8,7 @@
 #include "sphcast/integrate/leapfrog.hpp"
 #include "sphcast/physics/mls.hpp"
 #include "sphcast/physics/no_slip.hpp"
+#include "sphcast/physics/wall_pressure.hpp"
 
 namespace sphcast {
 
@@ -22,6 +23,7 @@ PhysicsModel<D> physics_model_of(const Case& c) {
     m.av_beta = real(c.av_beta);
     m.xsph_epsilon = real(c.xsph_epsilon);
     m.no_slip = c.wall_slip == WallSlip::no_slip;
+    m.wall_pressure = c.wall_pressure;
     m.lj = {real(c.lj_strength * c.max_velocity * c.max_velocity), real(c.lj_r0_ratio * c.spacing), c.lj_n1, c.lj_n2};
     for (int a = 0; a < D; ++a) m.gravity[a] = real(c.gravity[a]);
     return m;
@@ -66,6 +68,8 @@ void Simulation<D>::step(double t_limit) {
     density_deviation_ = measure_density_deviation();
     max_density_deviation_ = std::max(max_density_deviation_, density_deviation_);
 
+    tait_pressures(p_, model_.eos);  // Eq. 8
+    if (model_.wall_pressure) wall_pressures(p_, grid_, model_.kernel, model_.eos, model_.gravity);
     if (model_.no_slip) no_slip_wall_velocities(p_, grid_, model_.kernel, real(0.5) * model_.lj.r0, sees_fluid_);
     density_and_strain_rates(p_, grid_, model_);
     const StepLimits limits = accelerations(p_, grid_, model_);

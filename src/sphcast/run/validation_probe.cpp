@@ -18,8 +18,9 @@ const WallBoxSpec& tank_of(const Case& c) {
     return c.wall_boxes.front();
 }
 
-// Hydrostatic tank: pressure at the bottom against rho0 g H and residual speed, averaged
-// over the last quarter of the run (the weakly compressible fluid rings acoustically).
+// Hydrostatic tank: pressure at the bottom against rho0 g H, averaged over every step of the
+// last quarter of the run (the weakly compressible column rings acoustically), and the
+// residual speed at the end.
 template <int D>
 class HydrostaticProbe : public ValidationProbe<D> {
 public:
@@ -58,8 +59,7 @@ public:
 
 private:
     static double mean(const std::vector<double>& v) {
-        if (v.empty()) throw RunError("hydrostatic validation: no samples in the last quarter of the run; "
-                                      "make time.output_interval smaller than time.end / 4");
+        if (v.empty()) throw RunError("hydrostatic validation: no samples in the last quarter of the run");
         double s = 0;
         for (double x : v) s += x;
         return s / double(v.size());
@@ -129,16 +129,22 @@ public:
 
     void sample(double time, const ParticleSet<D>& p) override {
         const double t = time - c_.start_time;
-        if (t <= 0) return;
-        const double e = error_at(t, p);
+        // The series solution is costly: compare a hundred times over the run.
+        if (t <= 0 || t < next_) return;
+        next_ = t + 0.01 * (c_.end_time - c_.start_time);
+        const double e = error_at(t, p), tau = c_.kinematic_viscosity() * t / (L_ * L_);
         // The early transient (nu t / L^2 < 0.01) is resolved by few particles; judge it from there on.
-        if (c_.kinematic_viscosity() * t / (L_ * L_) >= 0.01) transient_max_ = std::max(transient_max_, e);
+        if (tau >= 0.01) transient_max_ = std::max(transient_max_, e);
+        for (std::size_t k = 0; k < std::size(milestones_); ++k)
+            if (tau >= milestones_[k] && at_milestone_[k] < 0) at_milestone_[k] = e;
     }
 
     void finish(double time, const ParticleSet<D>& p, std::map<std::string, double>& f) override {
         const double t = time - c_.start_time;
         f["poiseuille_l2_final"] = error_at(t, p);
         f["poiseuille_l2_transient_max"] = transient_max_;
+        for (std::size_t k = 0; k < std::size(milestones_); ++k)
+            if (at_milestone_[k] >= 0) f["poiseuille_l2_at_" + format_tau(milestones_[k])] = at_milestone_[k];
         f["poiseuille_peak_exact"] = poiseuille_peak(L_, c_.kinematic_viscosity(), c_.gravity[0]);
         f["poiseuille_diffusion_time"] = c_.kinematic_viscosity() * t / (L_ * L_);
     }
@@ -157,6 +163,14 @@ private:
     const Case& c_;
     const WallBoxSpec& tank_;
     double L_;
+    double next_ = 0;
+    // The profile error reported near these nu t / L^2.
+    static constexpr double milestones_[] = {0.01, 0.05, 0.1, 0.5};
+    double at_milestone_[4] = {-1, -1, -1, -1};
+    static std::string format_tau(double tau) {
+        std::string s = std::to_string(tau);
+        return s.substr(0, s.find_last_not_of('0') + 1);
+    }
     double transient_max_ = 0;
 };
 

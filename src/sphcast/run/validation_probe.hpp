@@ -1,6 +1,6 @@
 #pragma once
 // Validation probes: what a case compares itself against while it runs (validation.type).
-// Each samples the particles during the run and reports its figures at the end.
+// Each samples the particles after every step and reports its figures at the end.
 #include <map>
 #include <memory>
 #include <string>
