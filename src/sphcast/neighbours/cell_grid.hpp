@@ -52,8 +52,32 @@ public:
         }
     }
 
+    // Whether any fluid particle lies within `reach` cells of particle i's cell: false means no
+    // fluid within reach kernel supports, so walls far from the fluid can skip their passes.
+    bool fluid_near(const ParticleSet<D>& p, std::size_t i, int reach = 1) const {
+        const std::array<int, D> ci = cell_coords(p.position[i]);
+        std::array<int, D> off{};
+        for (int a = 0; a < D; ++a) off[a] = -reach;
+        while (true) {
+            std::array<int, D> c{};
+            bool inside = true;
+            for (int a = 0; a < D; ++a) {
+                c[a] = ci[a] + off[a];
+                if (domain_.periodic[a]) c[a] = ((c[a] % n_[a]) + n_[a]) % n_[a];
+                else inside = inside && c[a] >= 0 && c[a] < n_[a];
+            }
+            if (inside && cell_has_fluid_[linear(c)]) return true;
+            int a = 0;
+            while (a < D && ++off[a] > reach) off[a++] = -reach;
+            if (a == D) return false;
+        }
+    }
+
     std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
-    std::size_t bytes() const { return cell_start_.capacity() * sizeof(std::uint32_t) + order_.capacity() * sizeof(std::uint32_t); }
+    std::size_t bytes() const {
+        return cell_start_.capacity() * sizeof(std::uint32_t) + order_.capacity() * sizeof(std::uint32_t) +
+               cell_has_fluid_.capacity();
+    }
 
 private:
     void wrap_periodic(ParticleSet<D>& p) const {
@@ -128,6 +152,10 @@ private:
         std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
         for (std::size_t i = 0; i < n; ++i) order_[fill[linear(cell_coords(p.position[i]))]++] = std::uint32_t(i);
         p.for_each_field([&](auto& field) { permute(field); });
+        cell_has_fluid_.assign(cells, 0);
+        for (std::size_t c = 0; c < cells; ++c)
+            for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1] && !cell_has_fluid_[c]; ++k)
+                cell_has_fluid_[c] = is_fluid(p.kind[k]);
     }
 
     template <typename T>
@@ -170,6 +198,7 @@ private:
     std::array<real, D> inv_cell_{};
     std::vector<std::uint32_t> cell_start_;
     std::vector<std::uint32_t> order_;
+    std::vector<std::uint8_t> cell_has_fluid_;
 };
 
 }  // namespace sphcast

@@ -44,6 +44,7 @@ void no_slip_wall_velocities(ParticleSet<D>& p, const CellGrid<D>& grid, const C
         const std::size_t w = std::size_t(i);
         if (!is_wall(p.kind[w])) continue;
         if (p.wall_depth[w] <= 0) { p.velocity[w] = Vec<D>{}; sees_fluid[w] = 1; continue; }  // on the surface
+        if (!grid.fluid_near(p, w)) { p.velocity[w] = Vec<D>{}; continue; }
         const Vec<D> nw = p.wall_normal[w];
         const auto [v, seen] = extrapolate(w, [&](std::size_t j) { return is_fluid(p.kind[j]); },
             [&](std::size_t, const Vec<D>& x_wj) { return std::max(min_distance, -dot(x_wj, nw) - p.wall_depth[w]); });
@@ -54,6 +55,8 @@ void no_slip_wall_velocities(ParticleSet<D>& p, const CellGrid<D>& grid, const C
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const std::size_t w = std::size_t(i);
         if (!is_wall(p.kind[w]) || sees_fluid[w]) continue;
+        // Only walls that a fluid-seeing wall can reach (within two supports of fluid) matter.
+        if (!grid.fluid_near(p, w, 2)) continue;
         // Wall particles k in front of this one carry -(d_k/d_j) v_j; scaling by d_w / d_k
         // (the sign is already in v_k) continues the same straight profile.
         const auto [v, seen] = extrapolate(w,

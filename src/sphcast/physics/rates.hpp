@@ -77,7 +77,9 @@ void density_and_strain_rates(ParticleSet<D>& p, const CellGrid<D>& grid, const 
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const Kind k = p.kind[i];
         // Walls need a strain rate only when they exert viscous stress on the fluid.
-        if (is_fluid(k) || m.shears_with(k)) density_and_strain_rate(p, grid, m, std::size_t(i));
+        // Walls with no fluid within the support exert no stress on it.
+        if (is_fluid(k) || (m.shears_with(k) && grid.fluid_near(p, std::size_t(i))))
+            density_and_strain_rate(p, grid, m, std::size_t(i));
     }
 }
 

@@ -34,7 +34,7 @@ void wall_pressures(ParticleSet<D>& p, const CellGrid<D>& grid, const CubicSplin
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (!is_wall(p.kind[i])) continue;
-        p.pressure[i] = extrapolated_wall_pressure(p, grid, kernel, gravity, std::size_t(i));
+        p.pressure[i] = grid.fluid_near(p, std::size_t(i)) ? extrapolated_wall_pressure(p, grid, kernel, gravity, std::size_t(i)) : 0;
         p.density[i] = eos.density_for_pressure(p.pressure[i]);
     }
 }
