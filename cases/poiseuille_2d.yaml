@@ -11,9 +11,6 @@ gravity: [1.0e-4, 0]
 time:
   end: 1.0                  # nu t / L^2 = 1: steady to 5e-5
   output_interval: 0.01
-numerics:
-  xsph:
-    epsilon: 0              # XSPH smooths the shear profile itself
 domain:
   periodic: [x]
   min: [0, 0]

@@ -75,7 +75,7 @@ public:
 
     std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
     std::size_t bytes() const {
-        return cell_start_.capacity() * sizeof(std::uint32_t) + order_.capacity() * sizeof(std::uint32_t) +
+        return cell_start_.capacity() * sizeof(std::uint32_t) +
                cell_has_fluid_.capacity();
     }
 
@@ -140,7 +140,8 @@ private:
         return idx;
     }
 
-    // Stable counting sort: the new index k holds the old particle order_[k].
+    // Stable counting sort: the new index k holds the old particle order[k]. The permutation
+    // and the sorted copy of each field live only during the sort.
     void sort_by_cell(ParticleSet<D>& p) {
         std::size_t cells = 1;
         for (int a = 0; a < D; ++a) cells *= std::size_t(n_[a]);
@@ -148,10 +149,10 @@ private:
         const std::size_t n = p.size();
         for (std::size_t i = 0; i < n; ++i) ++cell_start_[linear(cell_coords(p.position[i])) + 1];
         for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-        order_.resize(n);
+        std::vector<std::uint32_t> order(n);
         std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) order_[fill[linear(cell_coords(p.position[i]))]++] = std::uint32_t(i);
-        p.for_each_field([&](auto& field) { permute(field); });
+        for (std::size_t i = 0; i < n; ++i) order[fill[linear(cell_coords(p.position[i]))]++] = std::uint32_t(i);
+        p.for_each_field([&](auto& field) { permute(field, order); });
         cell_has_fluid_.assign(cells, 0);
         for (std::size_t c = 0; c < cells; ++c)
             for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1] && !cell_has_fluid_[c]; ++k)
@@ -159,9 +160,9 @@ private:
     }
 
     template <typename T>
-    void permute(std::vector<T>& field) const {
+    static void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
         std::vector<T> sorted(field.size());
-        for (std::size_t k = 0; k < field.size(); ++k) sorted[k] = field[order_[k]];
+        for (std::size_t k = 0; k < field.size(); ++k) sorted[k] = field[order[k]];
         field.swap(sorted);
     }
 
@@ -197,7 +198,6 @@ private:
     std::array<real, D> cell_size_{};
     std::array<real, D> inv_cell_{};
     std::vector<std::uint32_t> cell_start_;
-    std::vector<std::uint32_t> order_;
     std::vector<std::uint8_t> cell_has_fluid_;
 };
 
