@@ -60,7 +60,8 @@ void density_and_strain_rate(ParticleSet<D>& p, const CellGrid<D>& grid, const P
         const Vec<D> grad_w = m.kernel.gradient(x_ij, std::sqrt(r2));
         const Vec<D> v_ji = p.velocity[j] - vi;
         if (fluid_i && takes_part_in_density(kj)) drho += continuity_density_rate(p.mass[j], -v_ji, grad_w);  // Eq. 5
-        // Walls that push with pressure also compress the fluid approaching them (at rest: v_j = 0).
+        // Walls that push with pressure also compress the fluid approaching them. They are at
+        // rest: their `velocity` field holds the no-slip extrapolation, used for shear only.
         if (fluid_i && is_wall(kj) && m.wall_pressure) drho += continuity_density_rate(p.mass[j], vi, grad_w);
         if (is_fluid(kj) || m.shears_with(kj))
             strain_rate_accumulate(eps, divergence, p.mass[j] / p.density[j], v_ji, grad_w);
@@ -76,8 +77,7 @@ void density_and_strain_rates(ParticleSet<D>& p, const CellGrid<D>& grid, const 
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const Kind k = p.kind[i];
-        // Walls need a strain rate only when they exert viscous stress on the fluid.
-        // Walls with no fluid within the support exert no stress on it.
+        // Walls need a strain rate only where they exert viscous stress on fluid within reach.
         if (is_fluid(k) || (m.shears_with(k) && grid.fluid_near(p, std::size_t(i))))
             density_and_strain_rate(p, grid, m, std::size_t(i));
     }
