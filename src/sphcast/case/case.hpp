@@ -38,6 +38,42 @@ struct WallPlaneSpec : BoxSpec {
 
 enum class WallSlip { no_slip, free_slip };
 
+// A die drawn in a CAD file: 2D outlines from DXF (walls on one layer, the gate on another).
+struct GeometryFileSpec {
+    std::string file;                 // empty: the box geometry of the case
+    double scale = 0;                 // file units to metres; 0: from the file, else mm
+    std::string wall_layer = "WALL";  // "*": every layer but the inlet's
+    std::string inlet_layer = "INLET";
+    double thickness = 1;             // 2D: out-of-plane thickness for masses and flow rates [m]
+    bool operator==(const GeometryFileSpec&) const = default;
+};
+
+// The paper's inlet (Sec. 4.1.2) and the shot profile that drives it.
+struct InletSpec {
+    std::string shape = "none";  // none | geometry | segment | rectangle | circle
+    std::array<double, 3> centre{};
+    std::array<double, 3> normal{};      // into the cavity
+    std::array<double, 3> width_axis{};  // rectangle: direction of the width
+    double width = 0;
+    double height = 0;
+    double radius = 0;
+    double velocity = 0;                    // constant gate velocity [m/s]
+    std::vector<double> profile_time;       // or a piecewise-linear shot profile
+    std::vector<double> profile_velocity;
+    double plunger_area = 0;                // > 0: the velocities are the plunger's
+    bool operator==(const InletSpec&) const = default;
+    bool active() const { return shape != "none"; }
+};
+
+// Occupancy grid over the cavity: fill fraction, fill time, last-to-fill, trapped air.
+struct FillSpec {
+    bool enabled = true;
+    double cell_ratio = 1.0;    // grid cell / dp
+    double interval = 0;        // simulated time between samples; 0: output_interval / 10
+    double stop_fraction = 0;   // end the run once this fill fraction is reached; 0: never
+    bool operator==(const FillSpec&) const = default;
+};
+
 // What the run compares itself against; its figures go to summary.json.
 struct ValidationSpec {
     std::string type = "none";  // none | hydrostatic | dam_break | poiseuille
@@ -102,9 +138,17 @@ struct Case {
     std::vector<FluidBoxSpec> fluid_boxes;
     std::vector<WallBoxSpec> wall_boxes;
     std::vector<WallPlaneSpec> wall_planes;
+    std::vector<BoxSpec> outlets;  // fluid entering one leaves the run (overflows, vents, open ends)
+    GeometryFileSpec geometry_file;
+    InletSpec inlet;
+    FillSpec fill;
 
     // output
     bool write_vtu = true;
+    bool write_png = true;
+    std::string picture_field = "pressure";  // pressure | speed
+    int picture_width = 1200;
+    std::vector<double> sheet_times;         // four-panel sheet; empty: time.output_times
     int threads = 0;  // 0: OpenMP default
 
     ValidationSpec validation;

@@ -506,14 +506,78 @@ private:
         check_times();
         check_wall_exponents();
         check_domain();
-        if (case_.fluid_boxes.empty())
+        if (case_.fluid_boxes.empty() && !case_.inlet.active())
             fail(where_given("geometry.fluid_boxes"), "geometry.fluid_boxes",
-                 "needs at least one box (got [])",
+                 "needs at least one box when no inlet feeds the run (got [])",
                  "Add an item such as '- " +
-                     item_example(*find_case_key("geometry.fluid_boxes")) + "'.");
+                     item_example(*find_case_key("geometry.fluid_boxes")) + "', or an inlet.");
         check_boxes("geometry.fluid_boxes", case_.fluid_boxes);
         check_boxes("geometry.wall_boxes", case_.wall_boxes);
         check_boxes("geometry.wall_planes", case_.wall_planes);
+        check_boxes("geometry.outlets", case_.outlets);
+        check_inlet();
+    }
+
+    void check_inlet() const {
+        const InletSpec& in = case_.inlet;
+        if (!in.active()) return;
+        const int d = case_.dimension;
+        const bool two_d_shape = in.shape == "segment", three_d_shape = in.shape == "rectangle" || in.shape == "circle";
+        if ((two_d_shape && d != 2) || (three_d_shape && d != 3))
+            fail(where_given("inlet.shape"), "inlet.shape",
+                 "'" + in.shape + "' is a " + (two_d_shape ? "2D" : "3D") + " inlet but dimension is " + std::to_string(d),
+                 d == 2 ? "In 2D use 'segment' or 'geometry'." : "In 3D use 'rectangle' or 'circle'.");
+        if (in.shape == "geometry" && case_.geometry_file.file.empty())
+            fail(where_given("inlet.shape"), "inlet.shape", "'geometry' takes the gate from the geometry file, but geometry.file is not set",
+                 "Set geometry.file to a DXF with an inlet layer, or give the gate as 'segment' with centre, normal and width.");
+        if (in.shape != "geometry") {
+            double n2 = 0;
+            for (int a = 0; a < d; ++a) n2 += in.normal[a] * in.normal[a];
+            if (!(n2 > 0)) fail_missing_value("inlet.normal", "must be a non-zero direction into the cavity", "e.g. 'normal: [1, 0]'");
+        }
+        if ((in.shape == "segment" || in.shape == "rectangle") && !(in.width > 0))
+            fail_missing_value("inlet.width", "must be above 0 for a " + in.shape + " inlet", "Give the gate width in metres.");
+        if (in.shape == "rectangle" && !(in.height > 0))
+            fail_missing_value("inlet.height", "must be above 0 for a rectangle inlet", "Give the gate height in metres.");
+        if (in.shape == "circle" && !(in.radius > 0))
+            fail_missing_value("inlet.radius", "must be above 0 for a circle inlet", "Give the gate radius in metres.");
+        check_shot_profile();
+    }
+
+    void check_shot_profile() const {
+        const InletSpec& in = case_.inlet;
+        const bool table = !in.profile_time.empty() || !in.profile_velocity.empty();
+        if (table == (in.velocity > 0))
+            fail_missing_value("inlet.velocity",
+                               table ? "is given together with inlet.profile" : "must be above 0 when there is no inlet.profile",
+                               "Give either a constant 'velocity' or a 'profile' with 'time' and 'velocity' lists.");
+        if (!table) return;
+        if (in.profile_time.size() != in.profile_velocity.size())
+            fail(where_given("inlet.profile.velocity"), "inlet.profile.velocity",
+                 "has " + std::to_string(in.profile_velocity.size()) + " entries but inlet.profile.time has " +
+                     std::to_string(in.profile_time.size()),
+                 "Give one velocity per time.");
+        for (std::size_t i = 1; i < in.profile_time.size(); ++i)
+            if (!(in.profile_time[i] > in.profile_time[i - 1]))
+                fail(where_given("inlet.profile.time", i), "inlet.profile.time",
+                     "must increase (entry " + std::to_string(i) + " is " + format_number(in.profile_time[i]) +
+                         " after " + format_number(in.profile_time[i - 1]) + ")",
+                     "List the times in increasing order.");
+        bool moving = false;
+        for (std::size_t i = 0; i < in.profile_velocity.size(); ++i) {
+            if (in.profile_velocity[i] < 0)
+                fail(where_given("inlet.profile.velocity", i), "inlet.profile.velocity",
+                     "must not be negative (entry " + std::to_string(i) + " is " + format_number(in.profile_velocity[i]) + ")",
+                     "The inlet only pushes melt in; give velocities >= 0.");
+            moving = moving || in.profile_velocity[i] > 0;
+        }
+        if (!moving)
+            fail(where_given("inlet.profile.velocity"), "inlet.profile.velocity", "is zero throughout",
+                 "Give a shot profile that moves, e.g. 'velocity: [0.3, 8.7]'.");
+    }
+
+    [[noreturn]] void fail_missing_value(std::string_view path, const std::string& problem, const std::string& fix) const {
+        fail(where_given(path), path, problem, fix);
     }
 
     void check_times() const {

@@ -39,7 +39,8 @@ struct Bound {
 using CaseField = std::variant<std::string*, bool*, int*, double*, std::array<double, 3>*,
                                std::vector<double>*, std::vector<std::string>*,
                                std::array<bool, 3>*, WallSlip*, std::vector<FluidBoxSpec>*,
-                               std::vector<WallBoxSpec>*, std::vector<WallPlaneSpec>*>;
+                               std::vector<WallBoxSpec>*, std::vector<WallPlaneSpec>*,
+                               std::vector<BoxSpec>*>;
 
 struct CaseKey {
     std::string_view path{};  // dotted; rows inside list items read "<list>[].<key>"

@@ -18,8 +18,10 @@ enum class Kind : std::uint8_t {
 
 inline bool is_fluid(Kind k) { return k == Kind::fluid; }
 inline bool is_wall(Kind k) { return k == Kind::wall; }
-// Kinds whose density enters the SPH density estimates (Eq. 5, Eq. 16).
-inline bool takes_part_in_density(Kind k) { return k == Kind::fluid || k == Kind::inlet_virtual; }
+inline bool is_inlet(Kind k) { return k == Kind::inlet_virtual || k == Kind::inlet_control; }
+// Kinds whose density enters the SPH sums of the fluid (Eq. 5, Eq. 6, Eq. 16): the inlet
+// particles stand in for the melt upstream of the gate, so they count as fluid there.
+inline bool takes_part_in_density(Kind k) { return k == Kind::fluid || is_inlet(k); }
 
 template <int D>
 struct ParticleSet {
@@ -48,7 +50,8 @@ struct ParticleSet {
     // No-slip walls extrapolate the fluid velocity with them (physics/no_slip.hpp).
     std::vector<V> wall_normal;
     std::vector<real> wall_depth;
-    std::vector<std::uint32_t> id;  // stable identity across the cell sort
+    std::vector<std::uint32_t> id;  // stable identity across the cell sort, never reused
+    std::uint32_t next_id = 0;
 
     std::size_t size() const { return position.size(); }
 
@@ -68,8 +71,18 @@ struct ParticleSet {
         kind.push_back(k);
         wall_normal.push_back(normal);
         wall_depth.push_back(depth);
-        id.push_back(static_cast<std::uint32_t>(id.size()));
+        id.push_back(next_id++);
         return position.size() - 1;
+    }
+
+    // Removes the particles whose flag is set, keeping the order of the others.
+    void erase_flagged(const std::vector<char>& flagged) {
+        for_each_field([&](auto& field) {
+            std::size_t out = 0;
+            for (std::size_t i = 0; i < field.size(); ++i)
+                if (!flagged[i]) field[out++] = field[i];
+            field.resize(out);
+        });
     }
 
     std::size_t count(Kind k) const {

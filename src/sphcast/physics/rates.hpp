@@ -36,7 +36,7 @@ struct PhysicsModel {
     Vec<D> gravity{};
 
     // Walls, and the inlet boundary particles, enter the viscous term only for no-slip walls.
-    bool shears_with(Kind k) const { return no_slip || k == Kind::inlet_virtual; }
+    bool shears_with(Kind k) const { return no_slip || is_inlet(k); }
     // Particles that repel the fluid with Eq. 9.
     static bool repels(Kind k) { return k == Kind::wall || k == Kind::inlet_control; }
 };
@@ -99,7 +99,7 @@ StepLimits acceleration_of(ParticleSet<D>& p, const CellGrid<D>& grid, const Phy
         if (j == i) return;
         const Kind kj = p.kind[j];
         if (PhysicsModel<D>::repels(kj)) acc += lennard_jones_wall_force(m.lj, x_ij, r2);  // Eq. 9
-        const bool fluid_j = is_fluid(kj) || kj == Kind::inlet_virtual;
+        const bool fluid_j = takes_part_in_density(kj);
         const bool shear = fluid_j || m.shears_with(kj);
         const bool wall_push = is_wall(kj) && m.wall_pressure;
         if (!shear && !wall_push) return;

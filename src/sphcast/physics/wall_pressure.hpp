@@ -4,6 +4,8 @@
 //   p_w = (sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,
 // never below zero, with the wall density from the inverse of Eq. 8. Eq. 9 still stops
 // any particle that gets too close. The paper's walls are repulsive only (walls.pressure: false).
+// The inlet particles get their pressure the same way: they are the melt behind the gate, and
+// the spawned rows inherit it (Sec. 4.1.2); the shot's own acceleration is left out of it.
 #include <algorithm>
 #include <cmath>
 
@@ -33,7 +35,7 @@ void wall_pressures(ParticleSet<D>& p, const CellGrid<D>& grid, const CubicSplin
     const std::ptrdiff_t n = std::ptrdiff_t(p.size());
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        if (!is_wall(p.kind[i])) continue;
+        if (!is_wall(p.kind[i]) && !is_inlet(p.kind[i])) continue;
         p.pressure[i] = grid.fluid_near(p, std::size_t(i)) ? extrapolated_wall_pressure(p, grid, kernel, gravity, std::size_t(i)) : 0;
         p.density[i] = eos.density_for_pressure(p.pressure[i]);
     }

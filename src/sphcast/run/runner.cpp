@@ -21,6 +21,7 @@
 #include "sphcast/run/simulation.hpp"
 #include "sphcast/run/validation_probe.hpp"
 #include "sphcast/setup/box_setup.hpp"
+#include "sphcast/setup/inlet_setup.hpp"
 
 namespace fs = std::filesystem;
 
@@ -78,7 +79,9 @@ public:
 
     RunReport run() {
         Setup<D> setup = build_box_setup<D>(c_);
-        Simulation<D> sim(c_, std::move(setup.particles), setup.domain);
+        std::optional<Inlet<D>> inlet;
+        if (c_.inlet.active()) inlet = place_inlet<D>(c_, inlet_shape_of<D>(c_), setup.particles);
+        Simulation<D> sim(c_, std::move(setup.particles), setup.domain, std::move(inlet));
         auto probe = make_validation_probe<D>(c_);
         const OutputClock clock(c_);
         const auto t0 = std::chrono::steady_clock::now();
@@ -117,6 +120,14 @@ public:
         f["bytes_per_particle"] = double(sim.bytes()) / double(p.size());
         f["peak_memory_bytes"] = double(peak_resident_bytes());
         f["max_density_deviation"] = sim.max_density_deviation();
+        if (sim.inlet()) {
+            const double k = mass_scale();
+            f["injected_mass"] = k * sim.inlet()->injected_mass();
+            f["fluid_mass"] = k * field_stats(p, c_.density, gravity_of<D>(c_)).total_mass;
+            f["outflow_mass"] = k * sim.outflow_mass();
+            f["injected_particles"] = double(sim.inlet()->particles_spawned());
+            f["inlet_particles"] = double(p.count(Kind::inlet_control) + p.count(Kind::inlet_virtual));
+        }
         f["particles_outside_walls"] = double(particles_outside_walls(c_, p));
         f["threads"] = omp_get_max_threads();
         if (probe) probe->finish(sim.time(), p, f);
@@ -128,9 +139,12 @@ private:
     void output(Simulation<D>& sim) {
         const auto& p = sim.particles();
         const FieldStats<D> s = field_stats(p, c_.density, gravity_of<D>(c_));
+        const double k = mass_scale();
+        const double injected = sim.inlet() ? sim.inlet()->injected_mass() : 0.0;
         series_.add_row({sim.time(), sim.last_dt(), double(sim.steps()), double(p.size()), double(s.fluid_count),
-                         s.total_mass, s.kinetic_energy, s.potential_energy, s.kinetic_energy + s.potential_energy,
-                         sim.density_deviation(), s.max_speed});
+                         k * s.total_mass, k * s.kinetic_energy, k * s.potential_energy,
+                         k * (s.kinetic_energy + s.potential_energy), sim.density_deviation(), s.max_speed,
+                         k * injected, k * sim.outflow_mass()});
         if (!o_.write_files) return;
         series_.write(o_.out_dir / "series.csv");
         if (!c_.write_vtu) return;
@@ -140,6 +154,9 @@ private:
         pvd_.add(sim.time(), name);
         pvd_.write(o_.out_dir / "particles.pvd");
     }
+
+    // 2D runs hold masses per unit thickness; reports are for the case's thickness.
+    double mass_scale() const { return D == 2 ? c_.geometry_file.thickness : 1.0; }
 
     void write_summary(const RunReport& r) const {
         JsonObject figures;
@@ -153,7 +170,8 @@ private:
     const Case& c_;
     const RunOptions& o_;
     CsvTable series_{{"time", "dt", "step", "particles", "fluid_particles", "total_mass", "kinetic_energy",
-                      "potential_energy", "total_energy", "max_density_deviation", "max_speed"}};
+                      "potential_energy", "total_energy", "max_density_deviation", "max_speed", "injected_mass",
+                      "outflow_mass"}};
     PvdIndex pvd_;
     std::size_t snapshots_ = 0;
 };

@@ -30,8 +30,9 @@ PhysicsModel<D> physics_model_of(const Case& c) {
 }
 
 template <int D>
-Simulation<D>::Simulation(const Case& c, ParticleSet<D> particles, const Domain<D>& domain)
-    : case_(c), model_(physics_model_of<D>(c)), domain_(domain), p_(std::move(particles)), time_(c.start_time) {
+Simulation<D>::Simulation(const Case& c, ParticleSet<D> particles, const Domain<D>& domain, std::optional<Inlet<D>> inlet)
+    : case_(c), model_(physics_model_of<D>(c)), domain_(domain), p_(std::move(particles)), inlet_(std::move(inlet)),
+      time_(c.start_time) {
     factors_ = {c.cfl_factor, c.force_factor, c.viscous_factor, c.max_dt};
     p_.for_each_field([](auto& field) { field.shrink_to_fit(); });
 }
@@ -60,6 +61,28 @@ void Simulation<D>::reinitialise_density() {
     }
 }
 
+// Fluid inside an outlet box has left the die: it is taken out and its mass counted.
+template <int D>
+void Simulation<D>::remove_outflow() {
+    if (case_.outlets.empty()) return;
+    flagged_.assign(p_.size(), 0);
+    bool any = false;
+    for (std::size_t i = 0; i < p_.size(); ++i) {
+        if (!is_fluid(p_.kind[i])) continue;
+        for (const BoxSpec& box : case_.outlets) {
+            bool in = true;
+            for (int a = 0; a < D; ++a) in = in && p_.position[i][a] >= box.min[a] && p_.position[i][a] <= box.max[a];
+            if (!in) continue;
+            flagged_[i] = 1;
+            outflow_mass_ += p_.mass[i];
+            ++outflow_particles_;
+            any = true;
+            break;
+        }
+    }
+    if (any) p_.erase_flagged(flagged_);
+}
+
 template <int D>
 void Simulation<D>::step(double t_limit) {
     grid_.build(p_, model_.kernel.support(), domain_);
@@ -74,7 +97,9 @@ void Simulation<D>::step(double t_limit) {
     density_and_strain_rates(p_, grid_, model_);
     const StepLimits limits = accelerations(p_, grid_, model_);
     const double h = model_.kernel.h;
-    double dt = combined_time_step(factors_, limits.courant, limits.force,
+    // Before the first fluid enters, the sound speed still bounds the step (Eq. 14).
+    const double courant = std::isfinite(limits.courant) ? limits.courant : h / case_.c0();
+    double dt = combined_time_step(factors_, courant, limits.force,
                                    viscous_time_step(h, case_.kinematic_viscosity()));  // Eq. 15
     if (!(dt > 0) || !std::isfinite(dt)) {
         std::ostringstream msg;
@@ -84,6 +109,8 @@ void Simulation<D>::step(double t_limit) {
     }
     if (t_limit > time_) dt = std::min(dt, t_limit - time_);
     leapfrog_advance(p_, dt_prev_, dt);  // Eqs. 10, 12
+    if (inlet_) inlet_->advance(p_, time_, dt);  // Sec. 4.1.2
+    remove_outflow();
     time_ += dt;
     dt_prev_ = dt;
     ++steps_;

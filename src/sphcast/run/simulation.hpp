@@ -2,10 +2,13 @@
 // One SPH run in memory: owns the particles and advances them step by step.
 // Each step: sort into cells, predict (Eq. 11), MLS every N steps (Eqs. 16-20), the no-slip
 // wall velocities (physics/no_slip.hpp), the two
-// gather passes (Eqs. 5-9, 21), the time step (Eqs. 14-15) and the leapfrog update (Eq. 12).
+// gather passes (Eqs. 5-9, 21), the time step (Eqs. 14-15), the leapfrog update (Eq. 12),
+// then the inlet moves and spawns rows (Sec. 4.1.2) and outlets take out what left.
 #include <cstddef>
+#include <optional>
 
 #include "sphcast/case/case.hpp"
+#include "sphcast/inlet/inlet.hpp"
 #include "sphcast/integrate/time_step.hpp"
 #include "sphcast/neighbours/cell_grid.hpp"
 #include "sphcast/particles/particle_set.hpp"
@@ -19,7 +22,8 @@ PhysicsModel<D> physics_model_of(const Case& c);
 template <int D>
 class Simulation {
 public:
-    Simulation(const Case& c, ParticleSet<D> particles, const Domain<D>& domain);
+    Simulation(const Case& c, ParticleSet<D> particles, const Domain<D>& domain,
+               std::optional<Inlet<D>> inlet = std::nullopt);
 
     // Advances by one time step, never past t_limit (so outputs land on their times).
     void step(double t_limit);
@@ -35,10 +39,15 @@ public:
     ParticleSet<D>& particles() { return p_; }
     const PhysicsModel<D>& model() const { return model_; }
     const CellGrid<D>& grid() const { return grid_; }
+    const std::optional<Inlet<D>>& inlet() const { return inlet_; }
+    // Fluid that left through the outlets (geometry.outlets); per unit thickness in 2D.
+    double outflow_mass() const { return outflow_mass_; }
+    std::size_t outflow_particles() const { return outflow_particles_; }
     std::size_t bytes() { return p_.bytes() + grid_.bytes(); }
 
 private:
     void reinitialise_density();
+    void remove_outflow();
     double measure_density_deviation() const;
 
     Case case_;
@@ -47,6 +56,10 @@ private:
     TimeStepFactors factors_;
     CellGrid<D> grid_;
     ParticleSet<D> p_;
+    std::optional<Inlet<D>> inlet_;
+    double outflow_mass_ = 0;
+    std::size_t outflow_particles_ = 0;
+    std::vector<char> flagged_;  // scratch of remove_outflow
     std::vector<char> sees_fluid_;  // scratch of the no-slip wall pass
     double time_ = 0;
     double dt_prev_ = 0;

@@ -206,7 +206,7 @@ Setup<D> build_box_setup(const Case& c) {
     for (const auto& box : c.fluid_boxes) add_fluid_box(p, box, c, mass);
     Setup<D> s{{}, domain_of<D>(c)};
     s.particles = drop_fluid_on_walls(std::move(p), c, s.domain);
-    if (s.particles.count(Kind::fluid) == 0)
+    if (s.particles.count(Kind::fluid) == 0 && !c.fluid_boxes.empty())
         throw InputError(c.source_file + ": the case has no fluid particles: every fluid box lies on walls; "
                          "check geometry.fluid_boxes against geometry.wall_boxes");
     set_hydrostatic_density(s.particles, c);
