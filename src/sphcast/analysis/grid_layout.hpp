@@ -1,0 +1,70 @@
+#pragma once
+// Index arithmetic of a regular grid of cubic cells: cell (i, j, k) spans
+// origin + [i, i+1) * size along x and likewise on the other axes; flat indices run
+// x fastest, then y, then z, which is also VTK's ImageData cell order.
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include "sphcast/core/vec.hpp"
+
+namespace sphcast {
+
+template <int D>
+struct GridLayout {
+    using Point = Vec<D, double>;
+    using Index = std::array<int, D>;
+
+    Point origin{};
+    double size = 1;
+    Index counts{};
+
+    std::size_t cell_count() const {
+        std::size_t n = 1;
+        for (int a = 0; a < D; ++a) n *= static_cast<std::size_t>(counts[a]);
+        return n;
+    }
+
+    // Area (2D) or volume (3D) of one cell.
+    double cell_measure() const { return std::pow(size, D); }
+
+    bool contains(const Index& c) const {
+        for (int a = 0; a < D; ++a)
+            if (c[a] < 0 || c[a] >= counts[a]) return false;
+        return true;
+    }
+
+    std::size_t flat(const Index& c) const {
+        std::size_t f = 0;
+        for (int a = D - 1; a >= 0; --a) f = f * static_cast<std::size_t>(counts[a]) + static_cast<std::size_t>(c[a]);
+        return f;
+    }
+
+    Index coords(std::size_t f) const {
+        Index c{};
+        for (int a = 0; a < D; ++a) {
+            c[a] = static_cast<int>(f % static_cast<std::size_t>(counts[a]));
+            f /= static_cast<std::size_t>(counts[a]);
+        }
+        return c;
+    }
+
+    // The cell a point falls in; may lie outside the grid (check with contains). Far-away
+    // (and NaN) points are clamped to one cell beyond the grid so the int conversion cannot overflow.
+    Index cell_of(const Point& x) const {
+        Index c{};
+        for (int a = 0; a < D; ++a) {
+            const double k = std::floor((x[a] - origin[a]) / size);
+            c[a] = !(k >= 0) ? -1 : k >= counts[a] ? counts[a] : static_cast<int>(k);
+        }
+        return c;
+    }
+
+    Point centre(const Index& c) const {
+        Point x;
+        for (int a = 0; a < D; ++a) x[a] = origin[a] + (c[a] + 0.5) * size;
+        return x;
+    }
+};
+
+}  // namespace sphcast

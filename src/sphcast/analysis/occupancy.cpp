@@ -1,0 +1,241 @@
+#include "sphcast/analysis/occupancy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "sphcast/core/error.hpp"
+#include "sphcast/physics/kernel.hpp"
+
+namespace sphcast {
+namespace {
+
+// Cell counts of a whole number of cells reaching box_max; the tolerance keeps a box that
+// is an exact multiple of the cell size (up to rounding) from gaining a sliver of a cell.
+template <int D>
+GridLayout<D> covering_layout(const Vec<D, double>& box_min, const Vec<D, double>& box_max, double cell_size) {
+    if (!(cell_size > 0)) throw InputError("occupancy grid: cell size must be > 0, got " + std::to_string(cell_size));
+    GridLayout<D> g;
+    g.origin = box_min;
+    g.size = cell_size;
+    for (int a = 0; a < D; ++a) {
+        const double cells = (box_max[a] - box_min[a]) / cell_size;
+        if (!(cells > 0)) throw InputError("occupancy grid: box max must exceed box min on axis " + std::to_string(a));
+        g.counts[a] = static_cast<int>(std::ceil(cells - 1e-9));
+    }
+    return g;
+}
+
+// Particles binned by a counting sort into cells at least one kernel support wide, kept in
+// particle order within each bin, so a gather visits them in a fixed order.
+template <int D>
+class ParticleBins {
+public:
+    using Point = Vec<D, double>;
+
+    ParticleBins(const GridLayout<D>& cells, double support, const std::vector<Vec<D>>& x,
+                 const std::vector<real>& volume)
+        : support2_(support * support) {
+        bins_.size = std::max(support, cells.size);
+        for (int a = 0; a < D; ++a) {
+            // One bin of margin on each side: particles beyond it cannot reach a cell centre.
+            bins_.origin[a] = cells.origin[a] - bins_.size;
+            bins_.counts[a] = static_cast<int>(std::ceil(cells.counts[a] * cells.size / bins_.size)) + 2;
+        }
+        sort(x, volume);
+    }
+
+    // sum_j V_j W(x - x_j) over the particles within the support of x.
+    double fraction_at(const Point& x, const CubicSplineKernel<D>& w) const {
+        const auto home = bins_.cell_of(x);
+        double sum = 0;
+        for_each_neighbour_bin(home, [&](std::size_t b) {
+            for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
+                const double r2 = norm2(x_[k] - x);
+                if (r2 < support2_) sum += v_[k] * w.value(static_cast<real>(std::sqrt(r2)));
+            }
+        });
+        return sum;
+    }
+
+private:
+    void sort(const std::vector<Vec<D>>& x, const std::vector<real>& volume) {
+        std::vector<std::size_t> bin(x.size(), none);
+        start_.assign(bins_.cell_count() + 1, 0);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const auto c = bins_.cell_of(widened(x[i]));
+            if (!bins_.contains(c)) continue;
+            bin[i] = bins_.flat(c);
+            ++start_[bin[i] + 1];
+        }
+        for (std::size_t b = 0; b < bins_.cell_count(); ++b) start_[b + 1] += start_[b];
+        std::vector<std::size_t> next(start_.begin(), start_.end() - 1);
+        x_.resize(start_.back());
+        v_.resize(start_.back());
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            if (bin[i] == none) continue;
+            const std::size_t k = next[bin[i]]++;
+            x_[k] = widened(x[i]);
+            v_[k] = volume[i];
+        }
+    }
+
+    // Calls f(flat bin) for the 3^D bins around home that exist, in a fixed order.
+    template <typename F>
+    void for_each_neighbour_bin(const typename GridLayout<D>::Index& home, F&& f) const {
+        int n = 1;
+        for (int a = 0; a < D; ++a) n *= 3;
+        for (int k = 0; k < n; ++k) {
+            auto c = home;
+            for (int a = 0, r = k; a < D; ++a, r /= 3) c[a] += r % 3 - 1;
+            if (bins_.contains(c)) f(bins_.flat(c));
+        }
+    }
+
+    static Point widened(const Vec<D>& x) {
+        Point p;
+        for (int a = 0; a < D; ++a) p[a] = x[a];
+        return p;
+    }
+
+    static constexpr std::size_t none = static_cast<std::size_t>(-1);
+    GridLayout<D> bins_;
+    double support2_;
+    std::vector<std::size_t> start_;  // bin b holds entries [start_[b], start_[b + 1])
+    std::vector<Point> x_;
+    std::vector<double> v_;
+};
+
+// Cell offsets within the kernel support and the weight cell_size^D W(|offset|) of a full cell there.
+template <int D>
+struct Stencil {
+    std::vector<typename GridLayout<D>::Index> offset;
+    std::vector<double> weight;
+};
+
+template <int D>
+Stencil<D> full_cell_stencil(const GridLayout<D>& g, double h) {
+    const CubicSplineKernel<D> w(static_cast<real>(h));
+    const int reach = static_cast<int>(std::ceil(2 * h / g.size));
+    Stencil<D> s;
+    typename GridLayout<D>::Index o{};
+    o.fill(-reach);
+    while (true) {
+        double r2 = 0;
+        for (int a = 0; a < D; ++a) r2 += (o[a] * g.size) * (o[a] * g.size);
+        const double weight = g.cell_measure() * w.value(static_cast<real>(std::sqrt(r2)));
+        if (weight > 0) {
+            s.offset.push_back(o);
+            s.weight.push_back(weight);
+        }
+        int a = 0;
+        while (a < D && ++o[a] > reach) o[a++] = -reach;
+        if (a == D) break;
+    }
+    return s;
+}
+
+}  // namespace
+
+template <int D>
+OccupancyGrid<D>::OccupancyGrid(const Point& box_min, const Point& box_max, double cell_size, const Inside& inside)
+    : layout_(covering_layout<D>(box_min, box_max, cell_size)) {
+    const std::size_t n = layout_.cell_count();
+    cavity_.assign(n, 0);
+    metal_.assign(n, 0);
+    fill_time_.assign(n, never_filled);
+    for (std::size_t c = 0; c < n; ++c) {
+        cavity_[c] = inside(centre(c)) ? 1 : 0;
+        if (cavity_[c]) cavity_list_.push_back(c);
+    }
+    if (cavity_list_.empty()) throw InputError("occupancy grid: no cell centre lies inside the cavity");
+}
+
+template <int D>
+void OccupancyGrid<D>::update_full_fraction(double h) {
+    if (h == full_h_) return;
+    const Stencil<D> s = full_cell_stencil(layout_, h);
+    full_fraction_.assign(cavity_list_.size(), 0.0);
+    const auto n = static_cast<std::ptrdiff_t>(cavity_list_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const auto home = layout_.coords(cavity_list_[k]);
+        double sum = 0;
+        for (std::size_t q = 0; q < s.offset.size(); ++q) {
+            auto c = home;
+            for (int a = 0; a < D; ++a) c[a] += s.offset[q][a];
+            if (layout_.contains(c) && cavity_[layout_.flat(c)]) sum += s.weight[q];
+        }
+        full_fraction_[k] = sum;
+    }
+    full_h_ = h;
+}
+
+template <int D>
+void OccupancyGrid<D>::sample(double time, const std::vector<Vec<D>>& positions, const std::vector<real>& volumes,
+                              double h) {
+    if (!(h > 0)) throw InputError("occupancy sample: smoothing length must be > 0, got " + std::to_string(h));
+    if (volumes.size() != positions.size())
+        throw InputError("occupancy sample: " + std::to_string(volumes.size()) + " volumes for " +
+                         std::to_string(positions.size()) + " positions");
+    update_full_fraction(h);
+    const CubicSplineKernel<D> w(static_cast<real>(h));
+    const ParticleBins<D> bins(layout_, 2 * h, positions, volumes);
+    const auto n = static_cast<std::ptrdiff_t>(cavity_list_.size());
+#pragma omp parallel for schedule(dynamic, 256)
+    for (std::ptrdiff_t k = 0; k < n; ++k) {
+        const std::size_t c = cavity_list_[k];
+        const bool full = bins.fraction_at(centre(c), w) >= metal_threshold * full_fraction_[k];
+        metal_[c] = full ? 1 : 0;
+        if (full && time < fill_time_[c]) fill_time_[c] = time;
+    }
+    metal_count_ = 0;
+    for (std::size_t c : cavity_list_) metal_count_ += metal_[c];
+}
+
+template <int D>
+void OccupancyGrid<D>::sample(double time, const ParticleSet<D>& p, double h) {
+    std::vector<Vec<D>> x;
+    std::vector<real> volume;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!takes_part_in_density(p.kind[i])) continue;
+        x.push_back(p.position[i]);
+        volume.push_back(p.mass[i] / p.density[i]);
+    }
+    sample(time, x, volume, h);
+}
+
+template <int D>
+LastToFill<D> OccupancyGrid<D>::last_to_fill(double fraction) const {
+    if (!(fraction > 0 && fraction <= 1))
+        throw InputError("last to fill: fraction must be in (0, 1], got " + std::to_string(fraction));
+    std::vector<double> times;
+    times.reserve(cavity_list_.size());
+    for (std::size_t c : cavity_list_) times.push_back(fill_time_[c]);
+    const std::size_t want = std::clamp<std::size_t>(
+        static_cast<std::size_t>(std::ceil(fraction * times.size() - 1e-9)), 1, times.size());
+    std::nth_element(times.begin(), times.begin() + (want - 1), times.end(), std::greater<>());
+    const double cutoff = times[want - 1];
+
+    LastToFill<D> out;
+    out.first_time = never_filled;
+    out.last_time = cutoff;
+    for (std::size_t c : cavity_list_) {
+        const double t = fill_time_[c];
+        if (t < cutoff) continue;
+        ++out.cells;
+        out.centroid += centre(c);
+        out.first_time = std::min(out.first_time, t);
+        out.last_time = std::max(out.last_time, t);
+        out.never_filled_cells += (t == never_filled);
+    }
+    out.centroid *= 1.0 / out.cells;
+    out.measure = out.cells * layout_.cell_measure();
+    return out;
+}
+
+template class OccupancyGrid<2>;
+template class OccupancyGrid<3>;
+
+}  // namespace sphcast
