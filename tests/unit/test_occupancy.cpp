@@ -456,17 +456,15 @@ void expect_cell_data_matches(const VtiView& vtk, const OccupancyGrid<D>& g) {
 
 TEST(Vti2D, VtkReadsTheFillTimeMap) {
     const double dp = 0.1;
-    // 10 x 5 cells, cavity the cells left of x = 0.75; metal below y = 0.2 first, then below 0.4.
+    // 10 x 5 cells, the cavity those with centres left of x = 0.25; metal below y = 0.2, then 0.4.
     OccupancyGrid<2> g(P<2>{{-0.5, 0.0}}, P<2>{{0.5, 0.5}}, dp, [](const P<2>& x) { return x[0] < 0.25; });
-    const auto below = [](double y) { return [y](const P<2>& x) { return x[1] < y; }; };
-    auto shifted = [&](Particles<2> p) {
+    const auto below = [dp](double y) {
+        auto p = lattice<2>(dp, 10, [y](const P<2>& x) { return x[1] < y; });
         for (auto& x : p.x) x[0] -= 0.5f;
         return p;
     };
-    g.sample(0.25, shifted(lattice<2>(dp, 10, below(0.2))).x, shifted(lattice<2>(dp, 10, below(0.2))).volume,
-             h_over_dp * dp);
-    g.sample(0.5, shifted(lattice<2>(dp, 10, below(0.4))).x, shifted(lattice<2>(dp, 10, below(0.4))).volume,
-             h_over_dp * dp);
+    sample(g, 0.25, below(0.2), dp);
+    sample(g, 0.5, below(0.4), dp);
     ASSERT_GT(g.metal_cells(), 0u);
     ASSERT_LT(g.metal_cells(), g.cavity_cells());
 
