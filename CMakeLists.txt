@@ -18,13 +18,15 @@ add_compile_options(-Wall -Wextra)
 
 find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 file(GLOB_RECURSE SPHCAST_SOURCES CONFIGURE_DEPENDS src/sphcast/*.cpp)
 add_library(sphcast_lib STATIC ${SPHCAST_SOURCES})
 set_target_properties(sphcast_lib PROPERTIES OUTPUT_NAME sphcast)
 target_include_directories(sphcast_lib PUBLIC src)
 target_compile_definitions(sphcast_lib PUBLIC SPHCAST_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sphcast_lib PUBLIC OpenMP::OpenMP_CXX yaml-cpp)
+target_link_libraries(sphcast_lib PUBLIC OpenMP::OpenMP_CXX yaml-cpp PkgConfig::CAIRO)
 
 add_executable(sphcast apps/sphcast/main.cpp)
 target_link_libraries(sphcast PRIVATE sphcast_lib)
