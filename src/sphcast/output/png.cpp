@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <numeric>
 
@@ -89,11 +90,12 @@ std::string tick_text(double v) {
     return buf;
 }
 
-void draw_bar_ticks(CairoCanvas& canvas, const PictureLayout& layout, double& widest_label) {
+// Returns the width of the widest tick label, for placing the bar's label beside them.
+double draw_bar_ticks(CairoCanvas& canvas, const PictureLayout& layout) {
     const PixelRect& bar = layout.colour_bar;
     const double fs = layout.font_px;
     cairo_t* cr = canvas.context();
-    widest_label = 0;
+    double widest_label = 0;
     for (double v : nice_ticks(layout.range)) {
         const double y = bar.y + bar.height * (1.0 - fraction(layout.range, v));
         cairo_move_to(cr, bar.x + bar.width, y);
@@ -105,6 +107,7 @@ void draw_bar_ticks(CairoCanvas& canvas, const PictureLayout& layout, double& wi
         canvas.text({{bar.x + bar.width + 0.6 * fs, y + 0.35 * fs}}, label, fs);
         widest_label = std::max(widest_label, canvas.text_width(label, fs));
     }
+    return widest_label;
 }
 
 void draw_colour_bar(CairoCanvas& canvas, const PictureLayout& layout, const ColourMap& colours,
@@ -126,8 +129,7 @@ void draw_colour_bar(CairoCanvas& canvas, const PictureLayout& layout, const Col
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
 
-    double widest = 0;
-    draw_bar_ticks(canvas, layout, widest);
+    const double widest = draw_bar_ticks(canvas, layout);
     if (label.empty()) return;
     // Read bottom to top, centred on the bar, right of the tick labels.
     const double fs = layout.font_px;
