@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
+#include <optional>
 #include <limits>
 #include <sstream>
 
@@ -20,8 +22,10 @@
 #include "sphcast/output/vtu.hpp"
 #include "sphcast/run/simulation.hpp"
 #include "sphcast/run/validation_probe.hpp"
-#include "sphcast/setup/box_setup.hpp"
-#include "sphcast/setup/inlet_setup.hpp"
+#include "sphcast/output/particle_pictures.hpp"
+#include "sphcast/output/png.hpp"
+#include "sphcast/run/fill_monitor.hpp"
+#include "sphcast/setup/case_setup.hpp"
 
 namespace fs = std::filesystem;
 
@@ -40,8 +44,10 @@ void prepare_output_folder(const fs::path& dir, bool overwrite) {
             throw InputError(dir.string() + " holds an earlier run (summary.json/series.csv); "
                              "choose another --out folder or pass --overwrite to replace it");
         fs::remove_all(dir / "particles", ec);
+        fs::remove_all(dir / "pictures", ec);
     }
     fs::create_directories(dir / "particles", ec);
+    fs::create_directories(dir / "pictures", ec);
     if (ec) throw InputError("cannot create the output folder " + dir.string() + ": " + ec.message());
 }
 
@@ -75,13 +81,13 @@ Vec<D, double> gravity_of(const Case& c) {
 template <int D>
 class CaseRun {
 public:
-    CaseRun(const Case& c, const RunOptions& o) : c_(c), o_(o) {}
+    CaseRun(const Case& c, const RunOptions& o) : c_(c), o_(o), series_(series_columns(c)) {}
 
     RunReport run() {
-        Setup<D> setup = build_box_setup<D>(c_);
-        std::optional<Inlet<D>> inlet;
-        if (c_.inlet.active()) inlet = place_inlet<D>(c_, inlet_shape_of<D>(c_), setup.particles);
-        Simulation<D> sim(c_, std::move(setup.particles), setup.domain, std::move(inlet));
+        CaseSetup<D> setup = build_case_setup<D>(c_);
+        cavity_ = std::move(setup.cavity);
+        if (cavity_ && c_.fill.enabled) fill_.emplace(c_, *cavity_);
+        Simulation<D> sim(c_, std::move(setup.particles), setup.domain, std::move(setup.inlet));
         auto probe = make_validation_probe<D>(c_);
         const OutputClock clock(c_);
         const auto t0 = std::chrono::steady_clock::now();
@@ -93,16 +99,20 @@ public:
             sim.step(next);
             particle_steps += sim.particles().size();
             if (probe) probe->sample(sim.time(), sim.particles());
-            if (sim.time() >= next * (1 - 1e-12)) {
+            if (fill_) fill_->maybe_sample(sim.time(), sim.particles());
+            const bool full = fill_ && c_.fill.stop_fraction > 0 && fill_->fill_fraction() >= c_.fill.stop_fraction;
+            if (sim.time() >= next * (1 - 1e-12) || full) {
                 output(sim);
                 next = clock.next_after(sim.time());
             }
+            if (full) break;
             const auto now = std::chrono::steady_clock::now();
             if (o_.progress && now - last_note > std::chrono::seconds(5)) {
                 last_note = now;
                 std::ostringstream s;
                 s << "t = " << sim.time() << " s of " << c_.end_time << ", step " << sim.steps()
-                  << ", dt = " << sim.last_dt() << " s";
+                  << ", dt = " << sim.last_dt() << " s, " << sim.particles().count(Kind::fluid) << " fluid particles";
+                if (fill_) s << ", fill " << std::fixed << std::setprecision(1) << 100 * fill_->fill_fraction() << " %";
                 o_.progress(s.str());
             }
         }
@@ -120,43 +130,103 @@ public:
         f["bytes_per_particle"] = double(sim.bytes()) / double(p.size());
         f["peak_memory_bytes"] = double(peak_resident_bytes());
         f["max_density_deviation"] = sim.max_density_deviation();
-        if (sim.inlet()) {
-            const double k = mass_scale();
-            f["injected_mass"] = k * sim.inlet()->injected_mass();
-            f["fluid_mass"] = k * field_stats(p, c_.density, gravity_of<D>(c_)).total_mass;
-            f["outflow_mass"] = k * sim.outflow_mass();
-            f["injected_particles"] = double(sim.inlet()->particles_spawned());
-            f["inlet_particles"] = double(p.count(Kind::inlet_control) + p.count(Kind::inlet_virtual));
-        }
         f["particles_outside_walls"] = double(particles_outside_walls(c_, p));
         f["threads"] = omp_get_max_threads();
+        if (sim.inlet()) add_inlet_figures(sim, f);
+        if (fill_) fill_->add_figures(f);
         if (probe) probe->finish(sim.time(), p, f);
-        if (o_.write_files) write_summary(r);
+        if (o_.write_files) {
+            if (fill_) fill_->write(o_.out_dir, c_.write_png, c_.picture_width);
+            write_sheet();
+            write_summary(r);
+        }
         return r;
     }
 
 private:
-    void output(Simulation<D>& sim) {
-        const auto& p = sim.particles();
-        const FieldStats<D> s = field_stats(p, c_.density, gravity_of<D>(c_));
-        const double k = mass_scale();
-        const double injected = sim.inlet() ? sim.inlet()->injected_mass() : 0.0;
-        series_.add_row({sim.time(), sim.last_dt(), double(sim.steps()), double(p.size()), double(s.fluid_count),
-                         k * s.total_mass, k * s.kinetic_energy, k * s.potential_energy,
-                         k * (s.kinetic_energy + s.potential_energy), sim.density_deviation(), s.max_speed,
-                         k * injected, k * sim.outflow_mass()});
-        if (!o_.write_files) return;
-        series_.write(o_.out_dir / "series.csv");
-        if (!c_.write_vtu) return;
-        char name[64];
-        std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", snapshots_++);
-        write_vtu(o_.out_dir / name, p, sim.time());
-        pvd_.add(sim.time(), name);
-        pvd_.write(o_.out_dir / "particles.pvd");
+    static std::vector<std::string> series_columns(const Case& c) {
+        std::vector<std::string> cols{"time", "dt", "step", "particles", "fluid_particles", "total_mass",
+                                      "kinetic_energy", "potential_energy", "total_energy", "max_density_deviation",
+                                      "max_speed"};
+        if (c.inlet.active()) for (const char* k : {"injected_mass", "outflow_mass", "fluid_mass_balance"}) cols.push_back(k);
+        if (!c.geometry_file.file.empty() && c.fill.enabled) cols.push_back("fill_fraction");
+        return cols;
     }
 
     // 2D runs hold masses per unit thickness; reports are for the case's thickness.
     double mass_scale() const { return D == 2 ? c_.geometry_file.thickness : 1.0; }
+
+    void add_inlet_figures(const Simulation<D>& sim, std::map<std::string, double>& f) const {
+        const double k = mass_scale();
+        const Inlet<D>& in = *sim.inlet();
+        f["injected_mass"] = k * in.injected_mass();
+        f["fluid_mass"] = k * field_stats(sim.particles(), c_.density, gravity_of<D>(c_)).total_mass;
+        f["outflow_mass"] = k * sim.outflow_mass();
+        f["injected_particles"] = double(in.particles_spawned());
+        f["inlet_particles"] = double(sim.particles().count(Kind::inlet_control) + sim.particles().count(Kind::inlet_virtual));
+        f["gate_velocity_end"] = in.profile().gate_velocity(sim.time());
+        // Volume flow against velocity x gate area: injected volume over the swept gate volume.
+        const double swept = in.profile().displacement(c_.start_time, sim.time()) * in.shape().gate_measure;
+        f["inlet_flow_ratio"] = swept > 0 ? (in.injected_volume() + in.travel() * in.shape().gate_measure) / swept : 0.0;
+    }
+
+    void output(Simulation<D>& sim) {
+        const auto& p = sim.particles();
+        const FieldStats<D> s = field_stats(p, c_.density, gravity_of<D>(c_));
+        const double k = mass_scale();
+        std::vector<double> row{sim.time(), sim.last_dt(), double(sim.steps()), double(p.size()), double(s.fluid_count),
+                                k * s.total_mass, k * s.kinetic_energy, k * s.potential_energy,
+                                k * (s.kinetic_energy + s.potential_energy), sim.density_deviation(), s.max_speed};
+        if (sim.inlet()) {
+            const double injected = sim.inlet()->injected_mass();
+            row.insert(row.end(), {k * injected, k * sim.outflow_mass(), k * (injected - s.total_mass - sim.outflow_mass())});
+        }
+        double fill = -1;
+        if (fill_) {
+            fill_->maybe_sample(sim.time(), p, true);
+            fill_->record_voids(sim.time());
+            fill = fill_->fill_fraction();
+            row.push_back(fill);
+        }
+        series_.add_row(row);
+        if (!o_.write_files) return;
+        series_.write(o_.out_dir / "series.csv");
+        char name[64];
+        if (c_.write_png && cavity_) {
+            const PlotFrame frame = particle_frame<D>(p, picture_field_of(c_.picture_field), c_.spacing, cavity_->outlines,
+                                                      snapshot_title(sim.time(), fill));
+            std::snprintf(name, sizeof name, "pictures/frame_%06zu.png", snapshots_);
+            PictureOptions o;
+            o.width_px = c_.picture_width;
+            write_frame_png(o_.out_dir / name, frame, o);
+            if (is_sheet_time(sim.time())) sheet_.push_back(frame);
+        }
+        if (c_.write_vtu) {
+            std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", snapshots_);
+            write_vtu(o_.out_dir / name, p, sim.time());
+            pvd_.add(sim.time(), name);
+            pvd_.write(o_.out_dir / "particles.pvd");
+        }
+        ++snapshots_;
+    }
+
+    const std::vector<double>& sheet_times() const { return c_.sheet_times.empty() ? c_.output_times : c_.sheet_times; }
+
+    bool is_sheet_time(double t) const {
+        const auto& times = sheet_times();
+        for (std::size_t i = 0; i < times.size() && i < 4; ++i)
+            if (std::abs(t - times[i]) <= 1e-9 * std::max(1.0, std::abs(t))) return true;
+        return false;
+    }
+
+    // The paper's four snapshot times side by side (its Table 1 and Fig. 4).
+    void write_sheet() const {
+        if (sheet_.empty()) return;
+        PictureOptions o;
+        o.width_px = c_.picture_width;
+        o.heading = c_.name + ": " + c_.picture_field;
+        write_sheet_png(o_.out_dir / "snapshots.png", sheet_, 2, o);
+    }
 
     void write_summary(const RunReport& r) const {
         JsonObject figures;
@@ -169,9 +239,10 @@ private:
 
     const Case& c_;
     const RunOptions& o_;
-    CsvTable series_{{"time", "dt", "step", "particles", "fluid_particles", "total_mass", "kinetic_energy",
-                      "potential_energy", "total_energy", "max_density_deviation", "max_speed", "injected_mass",
-                      "outflow_mass"}};
+    CsvTable series_;
+    std::optional<Cavity<D>> cavity_;
+    std::optional<FillMonitor<D>> fill_;
+    std::vector<PlotFrame> sheet_;
     PvdIndex pvd_;
     std::size_t snapshots_ = 0;
 };

@@ -1,0 +1,90 @@
+#include "sphcast/output/particle_pictures.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace sphcast {
+
+PictureField picture_field_of(const std::string& name) {
+    if (name == "pressure") return PictureField::pressure;
+    if (name == "speed") return PictureField::speed;
+    throw std::invalid_argument("picture field '" + name + "' is not pressure or speed");
+}
+
+namespace {
+
+template <int D>
+double field_value(const ParticleSet<D>& p, std::size_t i, PictureField field) {
+    return field == PictureField::pressure ? 1e-3 * p.pressure[i] : double(norm(p.velocity[i]));
+}
+
+const char* field_label(PictureField field) { return field == PictureField::pressure ? "pressure [kPa]" : "speed [m/s]"; }
+
+template <int D>
+Vec<D, double> as_double(const Vec<D>& x) {
+    Vec<D, double> out;
+    for (int a = 0; a < D; ++a) out[a] = x[a];
+    return out;
+}
+
+}  // namespace
+
+template <int D>
+PlotFrame particle_frame(const ParticleSet<D>& p, PictureField field, double dp,
+                         const std::vector<std::vector<Vec<D, double>>>& outlines, const std::string& title,
+                         const OrthoView& view) {
+    PlotFrame f;
+    if constexpr (D == 2) {
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (is_fluid(p.kind[i])) f.discs.push_back({p.position[i][0], p.position[i][1], field_value(p, i, field)});
+            else if (is_wall(p.kind[i])) f.walls.push_back({{p.position[i][0], p.position[i][1]}});
+        }
+        f.outlines = outlines;
+    } else {
+        std::vector<Vec<3, double>> x;
+        std::vector<double> v;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (is_fluid(p.kind[i])) { x.push_back(as_double(p.position[i])); v.push_back(field_value(p, i, field)); }
+        f = projected_frame(view, x, v);
+        f.outlines = project_polylines(view, outlines);
+    }
+    f.disc_radius = 0.5 * dp;
+    f.wall_radius = 0.3 * dp;
+    f.value_label = field_label(field);
+    f.title = title;
+    return f;
+}
+
+std::string snapshot_title(double time, double fill_fraction) {
+    char text[96];
+    if (fill_fraction >= 0) std::snprintf(text, sizeof text, "t = %.2f ms   fill %.1f %%", 1e3 * time, 100 * fill_fraction);
+    else std::snprintf(text, sizeof text, "t = %.2f ms", 1e3 * time);
+    return text;
+}
+
+GridImage fill_time_image(const OccupancyGrid<2>& grid, const std::vector<std::vector<Vec<2, double>>>& outlines,
+                          const std::string& title) {
+    const GridLayout<2>& g = grid.layout();
+    GridImage img;
+    img.nx = g.counts[0];
+    img.ny = g.counts[1];
+    img.origin = g.origin;
+    img.cell = g.size;
+    img.values.resize(grid.cell_count());
+    for (std::size_t k = 0; k < grid.cell_count(); ++k) {
+        const double t = grid.fill_time(k);
+        img.values[k] = !grid.cavity(k) ? std::nan("") : std::isfinite(t) ? 1e3 * t : GridImage::never_filled;
+    }
+    img.outlines = outlines;
+    img.value_label = "fill time [ms]";
+    img.title = title;
+    return img;
+}
+
+template PlotFrame particle_frame<2>(const ParticleSet<2>&, PictureField, double, const std::vector<std::vector<Vec<2, double>>>&,
+                                     const std::string&, const OrthoView&);
+template PlotFrame particle_frame<3>(const ParticleSet<3>&, PictureField, double, const std::vector<std::vector<Vec<3, double>>>&,
+                                     const std::string&, const OrthoView&);
+
+}  // namespace sphcast

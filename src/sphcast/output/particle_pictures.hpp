@@ -1,0 +1,32 @@
+#pragma once
+// Turns the solver's state into pictures: a particle snapshot as a PlotFrame (2D as is, 3D as
+// a shaded orthographic projection) and the fill-time map as a GridImage.
+#include <string>
+#include <vector>
+
+#include "sphcast/analysis/occupancy.hpp"
+#include "sphcast/output/plot_frame.hpp"
+#include "sphcast/output/projection.hpp"
+#include "sphcast/particles/particle_set.hpp"
+
+namespace sphcast {
+
+enum class PictureField { pressure, speed };
+
+PictureField picture_field_of(const std::string& name);  // "pressure" | "speed"
+
+// Fluid particles coloured by the field, wall particles grey, the die outlines on top; in
+// 3D seen along view.direction.
+template <int D>
+PlotFrame particle_frame(const ParticleSet<D>& p, PictureField field, double dp,
+                         const std::vector<std::vector<Vec<D, double>>>& outlines, const std::string& title,
+                         const OrthoView& view = {});
+
+// "t = 7.15 ms   fill 23.4 %" (the fill part only when fill >= 0).
+std::string snapshot_title(double time, double fill_fraction);
+
+// The first time each cavity cell held metal, in ms; 2D grids only.
+GridImage fill_time_image(const OccupancyGrid<2>& grid, const std::vector<std::vector<Vec<2, double>>>& outlines,
+                          const std::string& title);
+
+}  // namespace sphcast

@@ -1,0 +1,42 @@
+#pragma once
+// Watches the cavity during a run: samples the occupancy grid on its own clock (finer than
+// the snapshots, so fill times are sharp), and at each snapshot records the trapped-air
+// pockets. At the end: the fill-time map (VTI, and PNG in 2D), last-to-fill and void figures.
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "sphcast/analysis/occupancy.hpp"
+#include "sphcast/case/case.hpp"
+#include "sphcast/output/csv.hpp"
+#include "sphcast/setup/case_setup.hpp"
+
+namespace sphcast {
+
+template <int D>
+class FillMonitor {
+public:
+    FillMonitor(const Case& c, const Cavity<D>& cavity);
+
+    // Samples when the fill clock is due (or when forced, e.g. at a snapshot).
+    void maybe_sample(double time, const ParticleSet<D>& p, bool force = false);
+    double fill_fraction() const { return grid_.fill_fraction(); }
+    // Records the voids of the latest sample under `time`.
+    void record_voids(double time);
+    // Writes voids.csv, fill.vti and (2D) fill_time.png into dir.
+    void write(const std::filesystem::path& dir, bool pictures, int picture_width) const;
+    void add_figures(std::map<std::string, double>& figures) const;
+    const OccupancyGrid<D>& grid() const { return grid_; }
+
+private:
+    const Case& c_;
+    const Cavity<D>& cavity_;
+    OccupancyGrid<D> grid_;
+    double interval_;
+    double next_ = -1e300;
+    double last_sample_ = 0;
+    CsvTable voids_;
+    double time_full_ = -1;  // when analysis.fill.stop_fraction (or 99 %) was first reached
+};
+
+}  // namespace sphcast
