@@ -76,6 +76,22 @@ std::optional<Path> open_at_inlet(Path loop, const InletSegment& s, double tol) 
                      "segment; draw the inlet where the walls run straight across the gate");
 }
 
+// Ends of open paths, less those at the inlet's ends (the inlet joins those).
+std::string dangling_ends(const Chains& c, const std::optional<InletSegment>& inlet, double tol) {
+    std::string ends;
+    for (const Path& p : c.open)
+        for (const Vec2d& e : {p.front(), p.back()}) {
+            if (inlet && (norm(e - inlet->a) <= tol || norm(e - inlet->b) <= tol)) continue;
+            ends += (ends.empty() ? "" : ", ") + point_text(e);
+        }
+    return ends;
+}
+
+[[noreturn]] void throw_open(const std::string& ends) {
+    throw InputError("the walls do not form closed contours: an open contour has dangling ends at " + ends +
+                     "; join the entities there (ends must coincide) or put the inlet across the gap");
+}
+
 // Removes and returns the wall path that the inlet closes or opens.
 Path take_inlet_path(Chains& c, const InletSegment& s, double tol) {
     check_inlet_end(c, s.a, tol);
@@ -94,17 +110,10 @@ Path take_inlet_path(Chains& c, const InletSegment& s, double tol) {
             c.loops.erase(c.loops.begin() + std::ptrdiff_t(k));
             return *p;
         }
+    if (const std::string ends = dangling_ends(c, s, tol); !ends.empty()) throw_open(ends);
     throw InputError("the inlet ends " + point_text(s.a) + " and " + point_text(s.b) +
                      " are not the two ends of one open wall path, nor both on one closed contour; the inlet must "
                      "close the gap that the walls leave at the gate");
-}
-
-void check_closed(const Chains& c) {
-    if (c.open.empty()) return;
-    std::string ends;
-    for (const Path& p : c.open) ends += (ends.empty() ? "" : ", ") + point_text(p.front()) + " and " + point_text(p.back());
-    throw InputError("the walls do not form closed contours: an open contour has dangling ends at " + ends +
-                     "; join the entities there (ends must coincide) or put the inlet across the gap");
 }
 
 void check_no_crossings(const std::vector<Path>& loops, double tol) {
@@ -139,7 +148,7 @@ Inlet2D inlet_of(const Path& contour) {
 Outline2D assemble_outline(Chains chains, const std::optional<InletSegment>& inlet, double tol) {
     std::vector<Path> loops;
     if (inlet) loops.push_back(take_inlet_path(chains, *inlet, tol));
-    check_closed(chains);
+    if (!chains.open.empty()) throw_open(dangling_ends(chains, std::nullopt, tol));
     loops.insert(loops.end(), chains.loops.begin(), chains.loops.end());
     check_no_crossings(loops, tol * 1e-3);
     Outline2D out;

@@ -91,6 +91,8 @@ public:
     void addKnot(const DL_KnotData& d) override {
         if (spline_target_) spline_target_->knots.push_back(d.k);
     }
+    // dxflib pairs the i-th weight (code 41) with the i-th control point, so rational splines
+    // need a weight on every control point, which is how CAD programs write them.
     void addControlPoint(const DL_ControlPointData& d) override {
         if (!spline_target_) return;
         spline_target_->control.push_back(Vec2d{{d.x, d.y}});

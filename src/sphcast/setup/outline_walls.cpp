@@ -144,6 +144,17 @@ private:
     std::unordered_map<std::int64_t, std::vector<Vec2d>> cells_;
 };
 
+// Moves x radially from its nearest wall point to exactly distance h: resampled points on
+// chords of a layer's corner arcs sit a little nearer than h.
+Vec2d onto_layer(const std::vector<Polyline2>& paths, Vec2d x, double h) {
+    for (int i = 0; i < 2; ++i) {
+        const WallPoint w = nearest(paths, x);
+        if (w.distance == 0) return x;
+        x = w.point + (x - w.point) * (h / w.distance);
+    }
+    return x;
+}
+
 std::vector<Vec2d> duct_region(const Outline2D& o, double duct_length) {
     if (duct_length <= 0) return {};
     const Vec2d back = o.inlet->normal * duct_length;
@@ -168,7 +179,8 @@ std::vector<WallParticle2> place_outline_walls(const Outline2D& outline, double 
         };
         for (const Polyline2& path : paths)
             for (const Polyline2& part : kept_parts(raw_offset(path, h, dp / 8), dp / 4, keep))
-                for (const Vec2d& x : resample(part, dp)) {
+                for (const Vec2d& raw : resample(part, dp)) {
+                    const Vec2d x = k == 0 ? raw : onto_layer(paths, raw, h);
                     if (grid.crowded(x)) continue;
                     grid.add(x);
                     const WallPoint w = nearest(paths, x);
