@@ -72,6 +72,13 @@ public:
         pair(10, cx); pair(20, cy); pair(30, 0); pair(40, r); pair(50, a0); pair(51, a1);
         return *this;
     }
+    // An arc drawn in a mirrored object coordinate system (extrusion 0 0 -1): world x = -x.
+    DxfText& mirrored_arc(const std::string& layer, double cx, double cy, double r, double a0, double a1) {
+        start("ARC", layer);
+        pair(10, cx); pair(20, cy); pair(30, 0); pair(40, r); pair(210, 0); pair(220, 0); pair(230, -1);
+        pair(50, a0); pair(51, a1);
+        return *this;
+    }
     DxfText& circle(const std::string& layer, double cx, double cy, double r) {
         start("CIRCLE", layer);
         pair(10, cx); pair(20, cy); pair(30, 0); pair(40, r);
@@ -85,6 +92,18 @@ public:
             pair(10, p[0]); pair(20, p[1]);
             if (p[2] != 0) pair(42, p[2]);
         }
+        return *this;
+    }
+    // The older POLYLINE / VERTEX / SEQEND form.
+    DxfText& polyline(const std::string& layer, const std::vector<std::array<double, 3>>& v, bool closed) {
+        start("POLYLINE", layer);
+        pair(66, 1); pair(10, 0); pair(20, 0); pair(30, 0); pair(70, closed ? 1 : 0);
+        for (const auto& p : v) {
+            start("VERTEX", layer);
+            pair(10, p[0]); pair(20, p[1]); pair(30, 0);
+            if (p[2] != 0) pair(42, p[2]);
+        }
+        start("SEQEND", layer);
         return *this;
     }
     DxfText& spline(const std::string& layer, int degree, const std::vector<double>& knots,
@@ -265,6 +284,24 @@ TEST(DxfRead, SChannelAreaPerimeterAndInlet) {
     const WallPoint bend = out.nearest_wall(Vec2d{{160 * mm, 37.5 * mm}});  // 20 from the outer arc
     EXPECT_NEAR(bend.distance, 12.5 * mm, 0.011 * mm);  // within the chord tolerance
     EXPECT_NEAR(bend.normal[0], 1, 2e-3);  // from the core's tip (r 7.5) into the cavity
+}
+
+// A 40 x 20 slot with semicircular ends (area 800 + 100 pi): the right end a mirrored ARC, the
+// left end and bottom an old-style POLYLINE with a bulge, the gate on the top.
+TEST(DxfRead, PolylineAndMirroredArc) {
+    TempDir dir;
+    DxfText d;
+    d.polyline("WALL", {{40, 20, 0}, {0, 20, 1}, {0, 0, 0}, {40, 0, 0}}, false);
+    d.mirrored_arc("WALL", -40, 10, 10, 90, 270);  // mirrored: centre (40, 10), through (50, 10)
+    DxfOptions o;
+    o.chord_tolerance = 1e-8;
+    const Outline2D out = read_dxf_outline(d.line("INLET", 0, 20, 40, 20).write(dir / "slot.dxf"), o);
+    EXPECT_NEAR(out.area() / ((800 + 100 * pi) * mm * mm), 1.0, 1e-4);
+    EXPECT_NEAR(out.perimeter() / ((80 + 20 * pi) * mm), 1.0, 1e-4);
+    EXPECT_NEAR(out.bounds().hi[0], 50 * mm, 1.01e-8);
+    EXPECT_NEAR(out.bounds().lo[0], -10 * mm, 1.01e-8);
+    ASSERT_TRUE(out.inlet);
+    EXPECT_NEAR(out.inlet->normal[1], -1, 1e-12);  // the gate on top feeds downwards
 }
 
 TEST(DxfRead, UnitsLayersAndExplicitInlet) {
