@@ -31,7 +31,7 @@ void check_inlet_end(const Chains& c, const Vec2d& end, double tol) {
     const double d = norm(near - end);
     if (d <= tol) return;
     throw InputError("the inlet end " + point_text(end) + " is not on the outline: the nearest wall point is " +
-                     point_text(near) + ", " + number_text(d) +
+                     point_text(near) + ", " + coordinate_text(d) +
                      " away; move the inlet's ends onto the wall ends (or wall vertices) at the gate");
 }
 
@@ -65,8 +65,8 @@ bool straight(const Path& p, const InletSegment& s, double tol) {
 // The wall path of a closed loop that holds both inlet ends: the loop less the straight
 // stretch between them, from one end round to the other.
 std::optional<Path> open_at_inlet(Path loop, const InletSegment& s, double tol) {
-    if (!vertex_at(loop, s.a, tol)) return std::nullopt;
-    if (!vertex_at(loop, s.b, tol)) return std::nullopt;
+    if (!vertex_at(loop, s.a, tol) || !vertex_at(loop, s.b, tol)) return std::nullopt;
+    // Both are vertices now; look a up again, as inserting b may have moved it.
     const std::size_t ia = *vertex_at(loop, s.a, tol), ib = *vertex_at(loop, s.b, tol);
     if (ia == ib) return std::nullopt;
     if (straight(stretch(loop, ia, ib), s, tol)) return stretch(loop, ib, ia);

@@ -38,7 +38,7 @@ Units units_of(const std::optional<int>& code) {
 
 Units units_for(const DxfDrawing& d, const DxfOptions& o) {
     if (o.scale < 0 || !std::isfinite(o.scale))
-        throw InputError("the scale " + number_text(o.scale) + " is not a positive number of metres per drawing unit");
+        throw InputError("the scale " + coordinate_text(o.scale) + " is not a positive number of metres per drawing unit");
     if (o.scale > 0) return {o.scale, "drawing units"};
     return units_of(d.insunits);
 }
@@ -175,7 +175,7 @@ Outline2D scaled(Outline2D o, double s) {
 
 Outline2D outline_in_metres(const DxfDrawing& d, const DxfOptions& o, const Units& u) {
     if (!(o.chord_tolerance > 0))
-        throw InputError("the chord tolerance " + number_text(o.chord_tolerance) + " m is not positive");
+        throw InputError("the chord tolerance " + coordinate_text(o.chord_tolerance) + " m is not positive");
     const double tol = o.chord_tolerance / u.metres;
     const std::vector<Piece> pieces = wall_pieces(d, o, tol);
     const double join = o.join_tolerance * drawing_size(pieces);
@@ -203,10 +203,10 @@ void check_gate_width(const Outline2D& outline, double dp, const std::string& fi
     const double w = outline.inlet->width;
     const double spacings = w / dp;
     if (spacings >= 3 * (1 - 1e-9)) return;
-    throw InputError(file + ": the inlet is " + number_text(w * 1e3) + " mm wide, only " + number_text(spacings) +
+    throw InputError(file + ": the inlet is " + coordinate_text(w * 1e3) + " mm wide, only " + coordinate_text(spacings) +
                      " particle spacings (" + std::to_string(int(std::floor(spacings + 1e-9))) +
-                     " particles across) at dp = " + number_text(dp) +
-                     " m; it needs at least 3 across: use dp <= " + number_text(w / 3) + " m or widen the gate");
+                     " particles across) at dp = " + coordinate_text(dp) +
+                     " m; it needs at least 3 across: use dp <= " + coordinate_text(w / 3) + " m or widen the gate");
 }
 
 }  // namespace sphcast

@@ -7,12 +7,12 @@
 
 namespace sphcast {
 
-inline std::string number_text(double x) {
+inline std::string coordinate_text(double x) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", x == 0 ? 0.0 : x);  // no "-0"
     return buf;
 }
 
-inline std::string point_text(const Vec2d& p) { return "(" + number_text(p[0]) + ", " + number_text(p[1]) + ")"; }
+inline std::string point_text(const Vec2d& p) { return "(" + coordinate_text(p[0]) + ", " + coordinate_text(p[1]) + ")"; }
 
 }  // namespace sphcast

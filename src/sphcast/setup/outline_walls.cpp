@@ -40,6 +40,7 @@ std::vector<Polyline2> wall_paths(const Outline2D& o, double duct_length) {
     return paths;
 }
 
+// Brute force over every segment: set-up runs once, and die outlines have hundreds of segments.
 WallPoint nearest(const std::vector<Polyline2>& paths, const Vec2d& x) {
     WallPoint best;
     best.distance = std::numeric_limits<double>::infinity();
