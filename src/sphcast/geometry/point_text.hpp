@@ -13,6 +13,13 @@ inline std::string coordinate_text(double x) {
     return buf;
 }
 
-inline std::string point_text(const Vec2d& p) { return "(" + coordinate_text(p[0]) + ", " + coordinate_text(p[1]) + ")"; }
+inline std::string point_text(const Vec2d& p) {
+    std::string s(1, '(');  // appended piecewise: GCC 12 misreports "(" + string&& (-Wrestrict)
+    s += coordinate_text(p[0]);
+    s += ", ";
+    s += coordinate_text(p[1]);
+    s += ')';
+    return s;
+}
 
 }  // namespace sphcast
