@@ -1,6 +1,7 @@
 // sphcast command line: arguments -> library calls -> exit code (0 ok, 1 run failed, 2 bad input).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -10,8 +11,9 @@
 #include "sphcast/case/reader.hpp"
 #include "sphcast/case/schema.hpp"
 #include "sphcast/core/error.hpp"
+#include "sphcast/run/fig5_study.hpp"
 #include "sphcast/run/runner.hpp"
-#include "sphcast/setup/box_setup.hpp"
+#include "sphcast/setup/case_setup.hpp"
 
 namespace {
 
@@ -20,18 +22,22 @@ constexpr const char* usage = R"(sphcast — SPH simulation of mould filling (He
 usage:
   sphcast run CASE.yaml [--out DIR] [--set KEY=VALUE]... [--threads N] [--overwrite] [--quiet]
   sphcast check CASE.yaml [--set KEY=VALUE]...   validate; print particle counts, dt and memory
+  sphcast study fig5 CASE.yaml [--out DIR] [--set KEY=VALUE]...
+                                                  the paper's Fig. 5: four runs with and without
+                                                  artificial viscosity and MLS, compared
   sphcast schema                                  print every case key with its default (markdown)
   sphcast --help | --version
 
 run writes into DIR (default: out/<case name>): case.yaml (the resolved case), series.csv,
-summary.json and particles/*.vtu indexed by particles.pvd (open it in ParaView).
+summary.json and particles/*.vtu indexed by particles.pvd (open it in ParaView); with a die
+drawing also pictures/*.png, snapshots.png, fill_time.png, fill.vti and voids.csv.
 An output folder that holds an earlier run is refused unless --overwrite is given.
 The case format is documented in docs/case-format.md.
 exit codes: 0 success, 1 the run failed, 2 bad input.
 )";
 
 struct Args {
-    std::string command, case_file, out_dir;
+    std::string command, study, case_file, out_dir;
     std::vector<std::string> overrides;
     int threads = 0;
     bool overwrite = false, quiet = false;
@@ -57,6 +63,7 @@ Args parse(int argc, char** argv) {
         else if (s == "--quiet") a.quiet = true;
         else if (s.rfind("--", 0) == 0) throw sphcast::InputError("unknown option " + s + " (see sphcast --help)");
         else if (a.command.empty()) a.command = s;
+        else if (a.command == "study" && a.study.empty()) a.study = s;
         else if (a.case_file.empty()) a.case_file = s;
         else throw sphcast::InputError("unexpected argument '" + s + "' (see sphcast --help)");
     }
@@ -65,8 +72,8 @@ Args parse(int argc, char** argv) {
 
 template <int D>
 void print_check(const sphcast::Case& c) {
-    auto s = sphcast::build_box_setup<D>(c);
-    const double n = double(s.particles.size());
+    auto s = sphcast::build_case_setup<D>(c);
+    const double n = double(std::max<std::size_t>(1, s.particles.size()));
     const double h = c.h(), g = c.gravity_magnitude();
     const double dt_c = c.cfl_factor * h / c.c0();
     const double dt_f = g > 0 ? c.force_factor * std::sqrt(h / g) : INFINITY;
@@ -74,6 +81,20 @@ void print_check(const sphcast::Case& c) {
     std::printf("case %s (%dD): %s\n", c.name.c_str(), D, c.source_file.c_str());
     std::printf("particles: %zu (fluid %zu, wall %zu), dp = %g m, h = %g m\n", s.particles.size(),
                 s.particles.count(sphcast::Kind::fluid), s.particles.count(sphcast::Kind::wall), c.spacing, h);
+    if (s.inlet) {
+        const auto& in = *s.inlet;
+        std::printf("inlet: %zu particles across a gate of %g %s, %g m/s at the start, %g kg/s of melt\n",
+                    in.shape().offsets.size(), in.shape().gate_measure, D == 2 ? "m" : "m^2", in.profile().gate_velocity(c.start_time),
+                    in.profile().gate_velocity(c.start_time) * in.shape().gate_measure * c.density * (D == 2 ? c.geometry_file.thickness : 1.0));
+    }
+    if (s.cavity) {
+        const double cells = s.cavity->measure / std::pow(c.spacing, D);
+        std::printf("cavity: %g %s, about %.0f fluid particles when full\n", s.cavity->measure, D == 2 ? "m^2" : "m^3", cells);
+        if (s.inlet) {
+            const double rate = s.inlet->profile().gate_velocity(c.start_time) * s.inlet->shape().gate_measure;
+            std::printf("fill time at the starting gate velocity: %g s\n", s.cavity->measure / rate);
+        }
+    }
     std::printf("c0 = %g m/s, B = %g Pa\n", c.c0(), c.tait_b());
     std::printf("estimated dt = %g s (Courant %g, force %g, viscous %g); about %.0f steps to t_end\n",
                 std::min({dt_c, dt_f, dt_v}), dt_c, dt_f, dt_v, (c.end_time - c.start_time) / std::min({dt_c, dt_f, dt_v}));
@@ -81,9 +102,22 @@ void print_check(const sphcast::Case& c) {
                 double(s.particles.bytes()) / 1048576.0);
 }
 
+int run_study(const Args& a, const sphcast::Case& c) {
+    if (a.study != "fig5") throw sphcast::InputError("unknown study '" + a.study + "'; the one there is: fig5");
+    const std::filesystem::path out = a.out_dir.empty() ? "out/" + c.name + "_fig5" : a.out_dir;
+    if (std::filesystem::exists(out / "fig5.csv") && !a.overwrite)
+        throw sphcast::InputError(out.string() + " holds an earlier study (fig5.csv); choose another --out or pass --overwrite");
+    if (c.threads > 0) omp_set_num_threads(c.threads);
+    auto progress = [&](const std::string& line) { if (!a.quiet) std::cerr << "sphcast: " << line << "\n"; };
+    const sphcast::Fig5Result r = sphcast::run_fig5_study(c, out, 0.002, progress);
+    std::cout << sphcast::fig5_table(r) << "outputs: " << (out / "fig5_pressure.png").string() << ", "
+              << (out / "fig5.csv").string() << "\n";
+    return 0;
+}
+
 int run(const Args& a) {
     if (a.command == "schema") { std::cout << sphcast::schema_markdown(); return 0; }
-    if (a.command != "run" && a.command != "check")
+    if (a.command != "run" && a.command != "check" && a.command != "study")
         throw sphcast::InputError(a.command.empty() ? std::string("no command given (see sphcast --help)")
                                                     : "unknown command '" + a.command + "' (see sphcast --help)");
     if (a.case_file.empty()) throw sphcast::InputError("sphcast " + a.command + " needs a case file (see sphcast --help)");
@@ -93,6 +127,7 @@ int run(const Args& a) {
         if (c.dimension == 2) print_check<2>(c); else print_check<3>(c);
         return 0;
     }
+    if (a.command == "study") return run_study(a, c);
     sphcast::RunOptions o;
     o.out_dir = a.out_dir.empty() ? "out/" + c.name : a.out_dir;
     o.overwrite = a.overwrite;

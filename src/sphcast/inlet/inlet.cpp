@@ -57,6 +57,8 @@ std::size_t Inlet<D>::spawn_row(ParticleSet<D>& p, double velocity) {
         for (int a = 0; a < D; ++a) xr[a] = real(x[a]);
         const std::size_t k = p.add(Kind::fluid, xr, v, real(mass_), p.density[i]);
         p.pressure[k] = p.pressure[i];
+        injected_kinetic_ += 0.5 * mass_ * double(dot(v, v));
+        injected_moment_ += x * mass_;
         ++added;
     }
     spawned_ += added;

@@ -36,6 +36,10 @@ public:
     double injected_mass() const { return double(spawned_) * mass_; }
     double injected_volume() const { return double(spawned_) * shape_.particle_volume(); }
     std::size_t particles_spawned() const { return spawned_; }
+    // Energy the spawned particles brought in: kinetic, and the first moment sum m x that
+    // gives their potential energy -g . sum m x (an energy balance of the run needs both).
+    double injected_kinetic_energy() const { return injected_kinetic_; }
+    const Vec<D, double>& injected_mass_moment() const { return injected_moment_; }
     double travel() const { return travel_; }  // of the inlet set from home, in [0, row spacing)
     // Upstream extent of the inlet set from the gate: the feeding duct must be this long.
     double depth() const { return (double(virtual_rows_) + 1.5) * shape_.row_spacing; }
@@ -53,6 +57,8 @@ private:
     std::uint32_t first_id_ = 0;
     double travel_ = 0;
     std::size_t spawned_ = 0;
+    double injected_kinetic_ = 0;
+    Vec<D, double> injected_moment_{};
 };
 
 }  // namespace sphcast

@@ -96,6 +96,7 @@ private:
         for (int a = 0; a < D; ++a) { lo[a] = std::numeric_limits<real>::max(); hi[a] = -lo[a]; }
         for (const auto& x : p.position)
             for (int a = 0; a < D; ++a) { lo[a] = std::min(lo[a], x[a]); hi[a] = std::max(hi[a], x[a]); }
+        if (p.size() == 0) lo = hi = Vec<D>{};  // an empty set still gets a (one-cell) grid
         // Far-flung particles must not blow up the cell count: grow the cells instead
         // (larger cells stay correct, only slower).
         const double max_cells = 8.0 * double(p.size()) + 1024.0;

@@ -134,6 +134,7 @@ public:
         f["threads"] = omp_get_max_threads();
         if (sim.inlet()) add_inlet_figures(sim, f);
         if (fill_) fill_->add_figures(f);
+        if (cavity_) f["particles_outside_cavity"] = double(particles_outside_cavity(sim));
         if (probe) probe->finish(sim.time(), p, f);
         if (o_.write_files) {
             if (fill_) fill_->write(o_.out_dir, c_.write_png, c_.picture_width);
@@ -151,6 +152,22 @@ private:
         if (c.inlet.active()) for (const char* k : {"injected_mass", "outflow_mass", "fluid_mass_balance"}) cols.push_back(k);
         if (!c.geometry_file.file.empty() && c.fill.enabled) cols.push_back("fill_fraction");
         return cols;
+    }
+
+    // Fluid outside the die: leaked through a wall. Rows on the gate line itself are forgiven
+    // by testing half a spacing further in too.
+    std::size_t particles_outside_cavity(const Simulation<D>& sim) const {
+        const auto& p = sim.particles();
+        Vec<D, double> inward{};
+        if (sim.inlet()) inward = sim.inlet()->shape().normal * (0.5 * c_.spacing);
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (!is_fluid(p.kind[i])) continue;
+            Vec<D, double> x;
+            for (int a = 0; a < D; ++a) x[a] = p.position[i][a];
+            n += !cavity_->inside(x) && !cavity_->inside(x + inward);
+        }
+        return n;
     }
 
     // 2D runs hold masses per unit thickness; reports are for the case's thickness.
