@@ -18,13 +18,17 @@ add_compile_options(-Wall -Wextra)
 
 find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
+# gmsh (with OpenCASCADE) meshes CAD dies; Debian's libgmsh-dev ships no CMake package.
+find_library(GMSH_LIB gmsh REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
 file(GLOB_RECURSE SPHCAST_SOURCES CONFIGURE_DEPENDS src/sphcast/*.cpp)
 add_library(sphcast_lib STATIC ${SPHCAST_SOURCES})
 set_target_properties(sphcast_lib PROPERTIES OUTPUT_NAME sphcast)
 target_include_directories(sphcast_lib PUBLIC src)
 target_compile_definitions(sphcast_lib PUBLIC SPHCAST_VERSION="${PROJECT_VERSION}")
-target_link_libraries(sphcast_lib PUBLIC OpenMP::OpenMP_CXX yaml-cpp)
+target_include_directories(sphcast_lib SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
+target_link_libraries(sphcast_lib PUBLIC OpenMP::OpenMP_CXX yaml-cpp ${GMSH_LIB})
 
 add_executable(sphcast apps/sphcast/main.cpp)
 target_link_libraries(sphcast PRIVATE sphcast_lib)
