@@ -17,7 +17,7 @@ std::string mm(const Vec3d& x) {
 
 std::string dir(const Vec3d& x) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", x[0], x[1], x[2]);
+    std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", x[0] + 0.0, x[1] + 0.0, x[2] + 0.0);  // + 0.0: no "-0.000"
     return buf;
 }
 

@@ -156,13 +156,14 @@ WallPoints thin(const WallPoints& in, double radius) {
     return out;
 }
 
-// Removes the walls in front of the inlet: on or behind the patch, inside its rim.
+// Removes the walls in front of the inlet: on or behind the patch, within its rim (the
+// duct's first layer replaces them on the rim).
 WallPoints cut_opening(const WallPoints& in, const InletPatch3D& inlet, double dp) {
     const PatchFrame f = patch_frame(inlet);
     WallPoints out;
     for (std::size_t i = 0; i < in.size(); ++i) {
         const Vec3d r = in.position[i] - inlet.centre;
-        if (dot(r, f.n) <= 0.5 * dp && within_patch(inlet, dot(r, f.e1), dot(r, f.e2), 0.25 * dp)) continue;
+        if (dot(r, f.n) <= 0.5 * dp && within_patch(inlet, dot(r, f.e1), dot(r, f.e2))) continue;
         out.position.push_back(in.position[i]); out.normal.push_back(in.normal[i]);
         out.depth.push_back(in.depth[i]); out.layer.push_back(in.layer[i]);
     }
