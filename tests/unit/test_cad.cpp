@@ -292,7 +292,9 @@ TEST(SurfaceMesh, NearestOnCubeIsTheDistanceToTheBox) {
         ASSERT_NEAR(q.distance, inside ? in : std::sqrt(out2), 1e-12);
         ASSERT_EQ(m.inside(x), inside);
         // The pseudo-normal tells the side: (x - q) . normal > 0 outside.
-        if (q.distance > 1e-9) ASSERT_EQ(dot(x - q.point, q.normal) > 0, !inside);
+        if (q.distance > 1e-9) {
+            ASSERT_EQ(dot(x - q.point, q.normal) > 0, !inside);
+        }
     }
 }
 
