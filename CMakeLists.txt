@@ -20,6 +20,9 @@ find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# gmsh (with OpenCASCADE) meshes CAD dies; Debian's libgmsh-dev ships no CMake package.
+find_library(GMSH_LIB gmsh REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
 file(GLOB_RECURSE SPHCAST_SOURCES CONFIGURE_DEPENDS src/sphcast/*.cpp)
 add_library(sphcast_lib STATIC ${SPHCAST_SOURCES})
@@ -29,7 +32,8 @@ target_compile_definitions(sphcast_lib PUBLIC SPHCAST_VERSION="${PROJECT_VERSION
 find_library(DXFLIB dxflib REQUIRED)
 find_path(DXFLIB_INCLUDE dl_dxf.h PATH_SUFFIXES dxflib REQUIRED)
 target_include_directories(sphcast_lib SYSTEM PRIVATE ${DXFLIB_INCLUDE})
-target_link_libraries(sphcast_lib PUBLIC OpenMP::OpenMP_CXX yaml-cpp PkgConfig::CAIRO ${DXFLIB})
+target_include_directories(sphcast_lib SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
+target_link_libraries(sphcast_lib PUBLIC OpenMP::OpenMP_CXX yaml-cpp PkgConfig::CAIRO ${DXFLIB} ${GMSH_LIB})
 
 add_executable(sphcast apps/sphcast/main.cpp)
 target_link_libraries(sphcast PRIVATE sphcast_lib)
