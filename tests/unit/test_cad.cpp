@@ -416,14 +416,15 @@ TEST(SurfaceWalls, InletOpeningWithFeedingDuct) {
     inlet.width = inlet.height = 8 * mm;
     check_inlet_patch(m, inlet, dp, "cube.step");
     const WallPoints w = surface_wall_points(m, {dp, 3, inlet, 6 * mm});
-    // Inlet particles on the patch and up to the end of the duct keep dp/2 from every wall.
+    // Inlet particles on the patch and up to the end of the duct keep 0.4 dp from every wall
+    // (the die face's rim points may sit up to dp/10 inside the rim, 0.5 dp from the lattice).
     double closest = 1e9;
     for (const Vec3d& x0 : inlet_lattice(inlet, dp))
         for (int j = 0; j <= 6; ++j) {
             const Vec3d x = x0 - Vec3d{{j * dp, 0, 0}};
             for (const Vec3d& p : w.position) closest = std::min(closest, norm(p - x));
         }
-    EXPECT_GE(closest, 0.5 * dp - 1e-9);
+    EXPECT_GE(closest, 0.4 * dp - 1e-9);
     EXPECT_LE(closest, 0.75 * dp);  // and the duct wall is right there (rim points sit between lattice rows)
     int duct = 0;
     for (std::size_t i = 0; i < w.size(); ++i)

@@ -149,6 +149,8 @@ struct Case {
     std::string picture_field = "pressure";  // pressure | speed
     int picture_width = 1200;
     std::vector<double> sheet_times;         // four-panel sheet; empty: time.output_times
+    std::array<double, 3> view_direction{0, 0, -1};  // 3D pictures
+    std::array<double, 3> view_up{0, 1, 0};
     int threads = 0;  // 0: OpenMP default
 
     ValidationSpec validation;

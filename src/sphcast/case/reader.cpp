@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -516,6 +517,25 @@ private:
         check_boxes("geometry.wall_planes", case_.wall_planes);
         check_boxes("geometry.outlets", case_.outlets);
         check_inlet();
+        check_geometry_file();
+    }
+
+    // The drawing's format must suit the dimension: DXF outlines in 2D, CAD solids in 3D.
+    void check_geometry_file() const {
+        const std::string& file = case_.geometry_file.file;
+        if (file.empty()) return;
+        std::string ext = fs::path(file).extension().string();
+        for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        const bool dxf = ext == ".dxf";
+        const bool cad = ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs" || ext == ".brep" ||
+                         ext == ".brp" || ext == ".stl";
+        if (case_.dimension == 2 && !dxf)
+            fail(where_given("geometry.file"), "geometry.file",
+                 "a 2D case reads a DXF drawing (got '" + ext + "')", "Give a .dxf file, or set dimension: 3 for a CAD solid.");
+        if (case_.dimension == 3 && !cad)
+            fail(where_given("geometry.file"), "geometry.file",
+                 "a 3D case reads STEP, IGES, BREP or STL (got '" + ext + "')",
+                 "Give a .step/.stp/.iges/.igs/.brep/.brp/.stl file, or set dimension: 2 for a DXF outline.");
     }
 
     void check_inlet() const {

@@ -1,5 +1,7 @@
 #include "sphcast/run/fill_monitor.hpp"
 
+#include <cmath>
+
 #include "sphcast/output/particle_pictures.hpp"
 #include "sphcast/output/png.hpp"
 #include "sphcast/output/vti.hpp"
@@ -31,11 +33,28 @@ template <int D>
 void FillMonitor<D>::write(const std::filesystem::path& dir, bool pictures, int picture_width) const {
     write_voids_csv(dir / "voids.csv", voids_);
     write_vti(dir / "fill.vti", grid_, last_sample_);
+    if (!pictures) return;
+    PictureOptions o;
+    o.width_px = picture_width;
     if constexpr (D == 2) {
-        if (!pictures) return;
-        PictureOptions o;
-        o.width_px = picture_width;
         write_grid_png(dir / "fill_time.png", fill_time_image(grid_, cavity_.outlines, "fill time (dark grey: not filled)"), o);
+    } else {
+        // The cavity cells as depth-sorted discs coloured by fill time, seen like the snapshots.
+        std::vector<Vec<3, double>> centres;
+        std::vector<double> times;
+        for (std::size_t k = 0; k < grid_.cell_count(); ++k)
+            if (grid_.cavity(k) && std::isfinite(grid_.fill_time(k))) {
+                centres.push_back(grid_.centre(k));
+                times.push_back(1e3 * grid_.fill_time(k));
+            }
+        OrthoView view;
+        for (int a = 0; a < 3; ++a) { view.direction[a] = c_.view_direction[a]; view.up[a] = c_.view_up[a]; }
+        PlotFrame f = projected_frame(view, centres, times);
+        f.outlines = project_polylines(view, cavity_.outlines);
+        f.disc_radius = 0.5 * grid_.layout().size;
+        f.value_label = "fill time [ms]";
+        f.title = "fill time (filled cells; unfilled cells left out)";
+        write_frame_png(dir / "fill_time.png", f, o);
     }
 }
 

@@ -210,8 +210,10 @@ private:
         series_.write(o_.out_dir / "series.csv");
         char name[64];
         if (c_.write_png && cavity_) {
+            OrthoView view;
+            for (int a = 0; a < 3; ++a) { view.direction[a] = c_.view_direction[a]; view.up[a] = c_.view_up[a]; }
             const PlotFrame frame = particle_frame<D>(p, picture_field_of(c_.picture_field), c_.spacing, cavity_->outlines,
-                                                      snapshot_title(sim.time(), fill));
+                                                      snapshot_title(sim.time(), fill), view);
             std::snprintf(name, sizeof name, "pictures/frame_%06zu.png", snapshots_);
             PictureOptions o;
             o.width_px = c_.picture_width;

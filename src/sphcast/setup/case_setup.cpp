@@ -3,7 +3,12 @@
 #include <memory>
 
 #include "sphcast/core/error.hpp"
+#include "sphcast/geometry/cad.hpp"
 #include "sphcast/geometry/dxf.hpp"
+#include "sphcast/geometry/feature_edges.hpp"
+#include "sphcast/geometry/inlet_patch.hpp"
+#include "sphcast/setup/surface_walls.hpp"
+#include "sphcast/setup/wall_volumes.hpp"
 #include "sphcast/setup/inlet_setup.hpp"
 #include "sphcast/setup/outline_walls.hpp"
 
@@ -78,13 +83,74 @@ CaseSetup<2> setup_from_drawing(const Case& c) {
     return s;
 }
 
+InletPatch3D patch_of(const Case& c) {
+    InletPatch3D patch;
+    const InletSpec& in = c.inlet;
+    patch.centre = Vec3d{{in.centre[0], in.centre[1], in.centre[2]}};
+    patch.normal = Vec3d{{in.normal[0], in.normal[1], in.normal[2]}};
+    patch.shape = in.shape == "circle" ? InletPatch3D::Shape::circle : InletPatch3D::Shape::rectangle;
+    patch.width = in.width;
+    patch.height = in.height;
+    patch.radius = in.radius;
+    patch.axis = Vec3d{{in.width_axis[0], in.width_axis[1], in.width_axis[2]}};
+    return patch;
+}
+
+Cavity<3> cavity_of(std::shared_ptr<const SurfaceMesh> mesh) {
+    Cavity<3> cav;
+    const Box3 b = mesh->bounds();
+    cav.min = b.min;
+    cav.max = b.max;
+    cav.outlines = feature_edges(*mesh);
+    cav.measure = mesh->volume();
+    cav.inside = [mesh](const Vec<3, double>& x) { return mesh->inside(x); };
+    return cav;
+}
+
+// Walls of a CAD die, half a spacing outside the surface as in 2D (add_outline_walls).
+void add_surface_walls(ParticleSet<3>& p, const Case& c, const WallPoints& w) {
+    const real mass = real(c.density * c.spacing * c.spacing * c.spacing);
+    const std::size_t first = p.size();
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        const Vec3d x = w.position[i] - w.normal[i] * (0.5 * c.spacing);
+        p.add(Kind::wall, Vec<3>{{real(x[0]), real(x[1]), real(x[2])}}, Vec<3>{}, mass, real(c.density),
+              Vec<3>{{real(w.normal[i][0]), real(w.normal[i][1]), real(w.normal[i][2])}}, real(w.depth[i] + 0.5 * c.spacing));
+    }
+    equalise_wall_masses(p, first, p.size(), c.spacing, c.density, CubicSplineKernel<3>(real(c.h())), wall_layer_count(c));
+}
+
+CaseSetup<3> setup_from_cad(const Case& c) {
+    CadOptions o;
+    o.scale = c.geometry_file.scale > 0 ? c.geometry_file.scale : 0.001;
+    o.mesh_size = c.spacing;
+    auto mesh = std::make_shared<const SurfaceMesh>(read_cad(c.geometry_file.file, o));
+    Setup<3> boxes = build_box_setup<3>(c);
+    CaseSetup<3> s{std::move(boxes.particles), boxes.domain, std::nullopt, cavity_of(mesh)};
+    SurfaceWallOptions w;
+    w.spacing = c.spacing;
+    w.rows = wall_layer_count(c);
+    if (c.inlet.active()) {
+        const InletPatch3D patch = patch_of(c);
+        check_inlet_patch(*mesh, patch, c.spacing, c.geometry_file.file);
+        InletShape<3> gate = inlet_shape_of<3>(c);
+        const Inlet<3> probe(gate, shot_profile_of(c, gate.gate_measure), wall_layer_count(c), c.density);
+        w.inlet = patch;
+        w.duct_length = probe.depth() + c.spacing;
+        add_surface_walls(s.particles, c, surface_wall_points(*mesh, w));
+        s.inlet = place_inlet<3>(c, std::move(gate), s.particles);
+    } else {
+        add_surface_walls(s.particles, c, surface_wall_points(*mesh, w));
+    }
+    return s;
+}
+
 }  // namespace
 
 template <int D>
 CaseSetup<D> build_case_setup(const Case& c) {
     if (c.geometry_file.file.empty()) return setup_from_boxes<D>(c);
     if constexpr (D == 2) return setup_from_drawing(c);
-    else throw InputError(c.geometry_file.file + ": 3D die drawings are not read yet");
+    else return setup_from_cad(c);
 }
 
 template CaseSetup<2> build_case_setup<2>(const Case&);

@@ -156,14 +156,18 @@ WallPoints thin(const WallPoints& in, double radius) {
     return out;
 }
 
-// Removes the walls in front of the inlet: on or behind the patch, within its rim (the
-// duct's first layer replaces them on the rim).
+// Removes the walls in front of the inlet: the patch face up to dp/10 short of its rim (the
+// rim's own points stay and join the die's walls to the duct's), and every layer behind the
+// patch up to dp/4 beyond the rim, so that rounding cannot leave walls across the duct mouth.
 WallPoints cut_opening(const WallPoints& in, const InletPatch3D& inlet, double dp) {
     const PatchFrame f = patch_frame(inlet);
     WallPoints out;
     for (std::size_t i = 0; i < in.size(); ++i) {
         const Vec3d r = in.position[i] - inlet.centre;
-        if (dot(r, f.n) <= 0.5 * dp && within_patch(inlet, dot(r, f.e1), dot(r, f.e2))) continue;
+        const double along = dot(r, f.n), s = dot(r, f.e1), t = dot(r, f.e2);
+        const bool on_patch = std::abs(along) <= 0.25 * dp && within_patch(inlet, s, t, 0.1 * dp);
+        const bool behind = along < -0.25 * dp && within_patch(inlet, s, t, -0.25 * dp);
+        if (on_patch || behind) continue;
         out.position.push_back(in.position[i]); out.normal.push_back(in.normal[i]);
         out.depth.push_back(in.depth[i]); out.layer.push_back(in.layer[i]);
     }
