@@ -368,7 +368,7 @@ TEST(CaseReaderErrors, BoxesNeedMinBelowMax) {
          "domain.max", "must be above domain.min on periodic axis y (got min [0, 1], max [1, 1])",
          "min < max"},
         {with_fluid_boxes("[]"), "bad.yaml:10:16", "geometry.fluid_boxes",
-         "needs at least one box (got [])", "'- {min: [0, 0], max: [0.5, 1]}'"},
+         "needs at least one box when no inlet feeds the run (got [])", "'- {min: [0, 0], max: [0.5, 1]}'"},
     });
 }
 
@@ -439,7 +439,7 @@ TEST(CaseReaderErrors, MissingRequiredKeys) {
         {removed(8), "bad.yaml:6:1", "time.output_interval", "missing",
          "'output_interval: 0.01'"},
         {minimal.substr(0, minimal.find("  fluid_boxes")), "bad.yaml:9:1",
-         "geometry.fluid_boxes", "missing", "'fluid_boxes: [{min: [0, 0], max: [0.5, 1]}]'"},
+         "geometry.fluid_boxes", "needs at least one box", "'- {min: [0, 0], max: [0.5, 1]}'"},
         {replaced(11, "    - velocity: [0, 0]"), "bad.yaml:11:7", "geometry.fluid_boxes[0].min",
          "missing", "Add the line 'min: [0, 0]' inside 'geometry.fluid_boxes[0]'"},
         {minimal + "domain:\n  periodic: [x]", "bad.yaml:14:13", "domain.min", "missing",
@@ -549,6 +549,72 @@ TEST(CaseSchema, DocsExampleIsAValidCase) {
     ASSERT_EQ(c.wall_boxes.size(), 1u);
     EXPECT_EQ(c.wall_boxes[0].open, std::vector<std::string>{"+y"});
     EXPECT_EQ(c.validation.type, "dam_break");
+}
+
+}  // namespace
+}  // namespace sphcast
+
+namespace sphcast {
+namespace {
+
+// `minimal` up to its geometry (lines 1-8), then `tail`.
+std::string head_with(const std::string& tail) {
+    std::istringstream in(minimal);
+    std::string out, line;
+    for (int n = 1; n <= 8 && std::getline(in, line); ++n) out += line + "\n";
+    return out + tail;
+}
+
+const std::string segment = "inlet:\n  shape: segment\n  centre: [0, 0.05]\n  normal: [1, 0]\n  width: 0.05\n";
+
+TEST(CaseReader, AnInletReplacesTheFluidBoxes) {
+    const Case c = read_case_text(head_with(segment + "  velocity: 8.7\n"), "in.yaml");
+    EXPECT_TRUE(c.fluid_boxes.empty());
+    EXPECT_EQ(c.inlet.shape, "segment");
+    EXPECT_EQ(c.inlet.velocity, 8.7);
+    const Case t = read_case_text(head_with(segment + "  profile:\n    time: [0, 0.1, 0.12]\n    velocity: [0.3, 0.3, 5]\n"
+                                                      "  plunger_area: 0.002\n"), "in.yaml");
+    EXPECT_EQ(t.inlet.profile_velocity, (std::vector<double>{0.3, 0.3, 5}));
+    EXPECT_EQ(t.inlet.plunger_area, 0.002);
+}
+
+TEST(CaseReaderErrors, InletAndShotProfile) {
+    expect_errors({
+        {head_with(""), "bad.yaml:1:1", "geometry.fluid_boxes", "needs at least one box when no inlet feeds the run", "or an inlet"},
+        {head_with(segment), "bad.yaml:9:1", "inlet.velocity", "must be above 0 when there is no inlet.profile",
+         "Give either a constant 'velocity'"},
+        {head_with(segment + "  velocity: .nan\n"), "bad.yaml:14:13", "inlet.velocity", "expected a finite number (got .nan)",
+         "velocity: 0"},
+        {head_with(segment + "  velocity: -2\n"), "bad.yaml:14:13", "inlet.velocity", "must be >= 0 (got -2)", "velocity: 0"},
+        {head_with(segment + "  velocity: 3\n  profile:\n    time: [0]\n    velocity: [1]\n"), "bad.yaml:14:13",
+         "inlet.velocity", "is given together with inlet.profile", "either"},
+        {head_with(segment + "  profile:\n    time: [0, 0.2, 0.1]\n    velocity: [1, 2, 3]\n"), "bad.yaml:15:20",
+         "inlet.profile.time", "must increase (entry 2 is 0.1 after 0.2)", "increasing order"},
+        {head_with(segment + "  profile:\n    time: [0, 0.2]\n    velocity: [1]\n"), "bad.yaml:16:15",
+         "inlet.profile.velocity", "has 1 entries but inlet.profile.time has 2", "one velocity per time"},
+        {head_with(segment + "  profile:\n    time: [0, 0.2]\n    velocity: [0, 0]\n"), "bad.yaml:16:15",
+         "inlet.profile.velocity", "is zero throughout", "moves"},
+        {head_with("inlet:\n  shape: circle\n  velocity: 9\n"), "bad.yaml:10:10", "inlet.shape",
+         "'circle' is a 3D inlet but dimension is 2", "'segment' or 'geometry'"},
+        {head_with("inlet:\n  shape: geometry\n  velocity: 9\n"), "bad.yaml:10:10", "inlet.shape",
+         "geometry.file is not set", "Set geometry.file"},
+        {head_with("inlet:\n  shape: segment\n  centre: [0, 0]\n  width: 0.01\n  velocity: 9\n"), "bad.yaml:9:1",
+         "inlet.normal", "must be a non-zero direction into the cavity", "normal: [1, 0]"},
+        {head_with("inlet:\n  shape: segment\n  normal: [1, 0]\n  velocity: 9\n"), "bad.yaml:9:1", "inlet.width",
+         "must be above 0 for a segment inlet", "gate width"},
+    });
+}
+
+TEST(CaseReaderErrors, GeometryFileMustSuitTheDimension) {
+    const std::string dir = std::string(SPHCAST_SOURCE_DIR) + "/cases/";
+    const std::string text = head_with("geometry:\n  file: geometry/die_model1.stl\ninlet:\n  shape: geometry\n  velocity: 9\n");
+    try {
+        read_case_text(text, dir + "bad.yaml");
+        ADD_FAILURE() << "an STL in a 2D case was accepted";
+    } catch (const InputError& e) {
+        expect_message(e.what(), dir + "bad.yaml:10:9", "geometry.file", "a 2D case reads a DXF drawing (got '.stl')",
+                       "dimension: 3");
+    }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "sphcast/core/error.hpp"
 #include "sphcast/output/csv.hpp"
 #include "sphcast/output/particle_pictures.hpp"
+#include "sphcast/output/picture_layout.hpp"
 #include "sphcast/output/png.hpp"
 #include "sphcast/run/simulation.hpp"
 #include "sphcast/setup/case_setup.hpp"
@@ -76,8 +77,10 @@ VariantRun run_variant(Case c, Fig5Variant v, double t_stop, double after_hit,
                 progress(v.label + ": t = " + std::to_string(1e3 * sim.time()) + " ms");
             }
         }
-    } catch (const RunError& e) {
-        v.status = std::string("stopped: ") + e.what();
+    } catch (const RunError&) {
+        char text[64];
+        std::snprintf(text, sizeof text, "unstable at %.2f ms", 1e3 * sim.time());
+        v.status = text;
     }
     if (t_stop < 0 && r.hit_time < 0)
         throw RunError("fig5 study: the front never reached the far wall (x = " + std::to_string(1e3 * cavity.max[0]) +
@@ -92,15 +95,18 @@ VariantRun run_variant(Case c, Fig5Variant v, double t_stop, double after_hit,
 std::string ranking_verdict(const std::vector<Fig5Variant>& v) {
     const double a = v[0].pressure_noise, b = v[1].pressure_noise, c = v[2].pressure_noise, d = v[3].pressure_noise;
     std::ostringstream s;
+    for (const auto& x : v)
+        if (x.status != "ok") s << x.label << " became " << x.status << " (measured there, before the hit). ";
     const bool a_worst = a >= b && a >= c && a >= d, d_best = d <= a && d <= b && d <= c;
     s << "paper's ranking (a) noisiest, (d) smoothest: " << (a_worst && d_best ? "holds" : "does not hold fully") << ".";
     if (!a_worst) s << " (a) is not the noisiest.";
     if (!d_best) s << " (d) is not the smoothest.";
     s << " AV alone " << (b < a ? "reduces" : "does not reduce") << " the noise of (a) by " << 100 * (1 - b / a) << " %;"
       << " MLS alone " << (c < a ? "reduces" : "does not reduce") << " it by " << 100 * (1 - c / a) << " %."
-      << " Energy drift (a) " << 100 * v[0].energy_drift << " %, (b) " << 100 * v[1].energy_drift << " %: "
-      << (std::abs(v[0].energy_drift) < std::abs(v[1].energy_drift) ? "AV dissipates energy, as the paper says."
-                                                                       : "AV does not dissipate more than (a).");
+      << " Energy: AV only loses " << -100 * v[1].energy_drift << " % of what the inlet brought in, AV with MLS "
+      << -100 * v[3].energy_drift << " %"
+      << (std::abs(v[3].energy_drift) < std::abs(v[1].energy_drift) ? ": MLS relieves AV's dissipation, as the paper says."
+                                                                       : ": MLS does not relieve AV's dissipation here.");
     return s.str();
 }
 
@@ -121,6 +127,8 @@ Fig5Result run_fig5_study(const Case& c, const std::filesystem::path& out_dir, d
     result.hit_time = runs[3].hit_time;
     const double t_stop = runs[3].figures.end_time;
     for (int k = 0; k < 3; ++k) runs[k] = run_variant(c, specs[k], t_stop, after_hit, progress);
+    // One colour range for all panels, from the smoothest variant: an unstable one would wash out the rest.
+    const ValueRange range = frame_range(runs[3].frame);
     std::vector<PlotFrame> frames;
     CsvTable table({"variant", "artificial_viscosity", "mls", "end_time", "pressure_noise_pa", "noise_over_dynamic_pressure",
                     "energy_drift", "max_density_deviation", "splashed", "fluid_particles", "completed"});
@@ -128,6 +136,8 @@ Fig5Result run_fig5_study(const Case& c, const std::filesystem::path& out_dir, d
         const Fig5Variant& v = runs[k].figures;
         result.variants.push_back(v);
         frames.push_back(runs[k].frame);
+        frames.back().vmin = range.min;
+        frames.back().vmax = range.max;
         table.add_row({double(k), double(v.artificial_viscosity), double(v.mls), v.end_time, v.pressure_noise, v.noise_ratio,
                        v.energy_drift, v.max_density_deviation, double(v.splashed), double(v.fluid_particles),
                        v.status == "ok" ? 1.0 : 0.0});
@@ -149,10 +159,10 @@ std::string fig5_table(const Fig5Result& r) {
     s << line;
     s << "variant              t [ms]  noise [kPa]  noise/(rho u^2/2)  energy drift  max |rho/rho0-1|  splashed  status\n";
     for (const auto& v : r.variants) {
-        std::snprintf(line, sizeof line, "%-20s %6.2f  %11.2f  %17.3f  %11.2f%%  %15.2f%%  %8zu  %s\n", v.label.c_str(),
+        std::snprintf(line, sizeof line, "%-20s %6.2f  %11.2f  %17.3f  %11.2f%%  %15.2f%%  %8zu  ", v.label.c_str(),
                       1e3 * v.end_time, 1e-3 * v.pressure_noise, v.noise_ratio, 100 * v.energy_drift,
-                      100 * v.max_density_deviation, v.splashed, v.status.c_str());
-        s << line;
+                      100 * v.max_density_deviation, v.splashed);
+        s << line << v.status << "\n";
     }
     s << r.verdict << "\n";
     return s.str();

@@ -1,0 +1,99 @@
+// 3D filling through the paper's inlet on CAD dies: a die the project does not ship, built
+// here with gmsh (a block with a round boss on top, so nothing is tuned to the two paper
+// dies), fed through a rectangular gate at 5 m/s. The injected volume follows velocity x
+// gate area exactly, the mass balance is exact, no particle leaves the cavity, and the
+// occupancy grid's fill fraction follows the injected volume within 10 % until the die is
+// nearly full: its growth rate, fitted over 10-86 % full, within 10 % of u A / V, and each
+// sample within 10 % once a quarter is full (before that the thin jet's surface cells weigh).
+#include <gtest/gtest.h>
+#include <gmsh.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "sphcast/case/reader.hpp"
+#include "sphcast/run/simulation.hpp"
+#include "sphcast/run/fill_monitor.hpp"
+#include "sphcast/setup/case_setup.hpp"
+
+namespace {
+
+using namespace sphcast;
+namespace fs = std::filesystem;
+
+// A 40 x 20 x 10 mm block with a cylinder of radius 6 mm, 8 mm high, standing on it, as STEP.
+fs::path boss_die_step() {
+    const fs::path dir = fs::temp_directory_path() / "sphcast_fill_3d";
+    fs::create_directories(dir);
+    const fs::path file = dir / "boss_die.step";
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::model::add("boss_die");
+    const int block = gmsh::model::occ::addBox(0, 0, 0, 40, 20, 10);
+    const int boss = gmsh::model::occ::addCylinder(28, 10, 10, 0, 0, 8, 6);
+    std::vector<std::pair<int, int>> out;
+    std::vector<std::vector<std::pair<int, int>>> map;
+    gmsh::model::occ::fuse({{3, block}}, {{3, boss}}, out, map);
+    gmsh::model::occ::synchronize();
+    gmsh::write(file.string());
+    gmsh::finalize();
+    return file;
+}
+
+TEST(Fill3D, DieBuiltInTheTestFillsAtTheInletFlowRate) {
+    const fs::path die = boss_die_step();
+    const double u = 5.0, gate = 0.008 * 0.008;
+    const Case c = read_case_text(R"(
+dimension: 3
+particles: {spacing: 0.002}
+fluid: {density: 2380, viscosity: 1.3e-3, max_velocity: 6}
+gravity: [0, 0, -9.81]
+time: {end: 0.05, output_interval: 0.005}
+numerics: {artificial_viscosity: {alpha: 0.2}}
+geometry: {file: )" + die.string() + R"(}
+inlet: {shape: rectangle, centre: [0, 0.010, 0.005], normal: [1, 0, 0], width_axis: [0, 1, 0], width: 0.008,
+        height: 0.008, velocity: 5}
+)", "boss_die.yaml");
+    CaseSetup<3> s = build_case_setup<3>(c);
+    ASSERT_TRUE(s.cavity && s.inlet);
+    const Cavity<3> cavity = *s.cavity;
+    const double volume = cavity.measure;
+    EXPECT_NEAR(volume, (40 * 20 * 10 + M_PI * 36 * 8) * 1e-9, 0.01 * volume);
+    FillMonitor<3> fill(c, cavity);
+    const Vec<3, double> inward = s.inlet->shape().normal * (0.5 * c.spacing);
+    Simulation<3> sim(c, std::move(s.particles), s.domain, std::move(s.inlet));
+    std::size_t leaked = 0;
+    std::vector<double> times, fills;
+    for (double t_check = 0.004; t_check < 0.0245; t_check += 0.004) {  // 0.024 s: 86 % of the volume
+        while (sim.time() < t_check * (1 - 1e-12)) sim.step(t_check);
+        const auto& p = sim.particles();
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (!is_fluid(p.kind[i])) continue;
+            const Vec<3, double> x{{p.position[i][0], p.position[i][1], p.position[i][2]}};
+            leaked += !cavity.inside(x) && !cavity.inside(x + inward);
+        }
+        fill.maybe_sample(sim.time(), p, true);
+        const double expected = u * gate * sim.time() / volume;
+        std::printf("t = %.3f s: fill %.3f, injected %.3f of the volume\n", sim.time(), fill.fill_fraction(), expected);
+        if (expected > 0.25) EXPECT_NEAR(fill.fill_fraction() / expected, 1.0, 0.10) << "at t = " << sim.time();
+        times.push_back(sim.time());
+        fills.push_back(fill.fill_fraction());
+    }
+    ASSERT_EQ(times.size(), 6u);
+    double mt = 0, mf = 0, stt = 0, stf = 0;
+    for (std::size_t k = 0; k < times.size(); ++k) { mt += times[k] / 6; mf += fills[k] / 6; }
+    for (std::size_t k = 0; k < times.size(); ++k) { stt += (times[k] - mt) * (times[k] - mt); stf += (times[k] - mt) * (fills[k] - mf); }
+    const double rate = stf / stt, expected_rate = u * gate / volume;
+    std::printf("fill rate %.2f /s against u A / V = %.2f /s (%+.1f %%)\n", rate, expected_rate, 100 * (rate / expected_rate - 1));
+    EXPECT_NEAR(rate / expected_rate, 1.0, 0.10);
+    const Inlet<3>& in = *sim.inlet();
+    EXPECT_NEAR((in.injected_volume() + in.travel() * in.shape().gate_measure) / (u * gate * sim.time()), 1.0, 1e-6);
+    double inside = 0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+        if (is_fluid(sim.particles().kind[i])) inside += sim.particles().mass[i];
+    EXPECT_EQ(in.injected_mass(), inside);
+    EXPECT_EQ(leaked, 0u);
+}
+
+}  // namespace
