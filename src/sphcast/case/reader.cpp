@@ -454,9 +454,14 @@ private:
         const std::string text = to_text(v, v.node);
         if (text.empty()) return text;
         const fs::path resolved = (base_dir_ / text).lexically_normal();
-        if (!fs::is_regular_file(resolved))
-            v.fail("no such file: " + resolved.string(), v.node);
-        return resolved.string();
+        // The error_code overload: a path the OS rejects (too long, no permission) is bad
+        // input, not a std::filesystem_error escaping the reader.
+        std::error_code ec;
+        const fs::file_status status = fs::status(resolved, ec);
+        if (fs::is_regular_file(status)) return resolved.string();
+        if (ec && status.type() != fs::file_type::not_found)
+            v.fail("cannot use the path " + resolved.string() + " (" + ec.message() + ")", v.node);
+        v.fail("no such file: " + resolved.string(), v.node);
     }
 
     void assign_items(const Value& v, CaseField list) {
