@@ -4,8 +4,10 @@
 #include <dl_dxf.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "sphcast/core/error.hpp"
+#include "sphcast/geometry/dxflib_guard.hpp"
 
 namespace sphcast {
 namespace {
@@ -16,11 +18,18 @@ std::string trimmed(std::string s) {
     return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
-// dxflib reads any text without complaint, so check the ASCII DXF signature ourselves: the
-// first group (after 999 comments) is code 0 with value SECTION.
-void check_signature(const std::filesystem::path& file) {
+std::string read_text(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(file.string() + ": cannot open the geometry file; check the path and its permissions");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// dxflib reads any text without complaint, so check the ASCII DXF signature ourselves: the
+// first group (after 999 comments) is code 0 with value SECTION.
+void check_signature(const std::string& text, const std::filesystem::path& file) {
+    std::istringstream in(text);
     std::string code, value;
     while (std::getline(in, code) && std::getline(in, value)) {
         if (trimmed(code) == "999") continue;
@@ -131,7 +140,13 @@ private:
 }  // namespace
 
 DxfDrawing read_dxf_entities(const std::filesystem::path& file) {
-    check_signature(file);
+    const std::string text = read_text(file);
+    check_signature(text, file);
+    try {
+        check_dxflib_can_read(text);
+    } catch (const InputError& e) {
+        throw InputError(file.string() + ": " + e.what());
+    }
     Collector collector;
     DL_Dxf dxf;
     if (!dxf.in(file.string(), &collector))
