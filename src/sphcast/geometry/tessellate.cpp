@@ -13,6 +13,16 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
+// A die wall needs hundreds of points per curve; this many means a coordinate or unit
+// error (an arc of radius 1e12), which would otherwise cost minutes and gigabytes.
+constexpr std::size_t max_curve_points = 100000;
+
+[[noreturn]] void throw_too_many_points(const std::string& curve, double tol) {
+    throw InputError(curve + " needs more than " + std::to_string(max_curve_points) +
+                     " points to stay within the chord tolerance (" + std::to_string(tol) +
+                     " drawing units); check its size and the drawing units");
+}
+
 // Largest angle step whose chord stays within tol of a circle of radius r; at most pi/4 so
 // that even a coarse tolerance keeps a circle recognisably round.
 double arc_step(double radius, double tol) {
@@ -34,6 +44,7 @@ void refine(const Curve& curve, double t0, const Vec2d& p0, double t1, const Vec
     const double dev = std::max({chord_distance(pm, p0, p1), chord_distance(curve(0.5 * (t0 + tm)), p0, p1),
                                  chord_distance(curve(0.5 * (tm + t1)), p0, p1)});
     if ((dev <= tol && depth >= 2) || depth >= 30) {
+        if (out.size() >= max_curve_points) throw_too_many_points("the curve", tol);
         out.push_back(p1);
         return;
     }
@@ -179,7 +190,10 @@ std::vector<Vec2d> fit_points(const SplineDef& s, double tol) {
 }  // namespace
 
 std::vector<Vec2d> arc_points(const Vec2d& centre, double radius, double a0, double sweep, double tol) {
-    const int n = std::max(1, int(std::ceil(std::abs(sweep) / arc_step(radius, tol))));
+    // In double first: a huge radius makes the step 0 and the count infinite.
+    const double steps = std::ceil(std::abs(sweep) / arc_step(radius, tol));
+    if (!(steps <= double(max_curve_points))) throw_too_many_points("an arc of radius " + std::to_string(radius), tol);
+    const int n = std::max(1, int(steps));
     std::vector<Vec2d> out;
     out.reserve(n + 1);
     for (int i = 0; i <= n; ++i) {
@@ -191,13 +205,19 @@ std::vector<Vec2d> arc_points(const Vec2d& centre, double radius, double a0, dou
 
 std::vector<Vec2d> ellipse_points(const Vec2d& centre, const Vec2d& major, double ratio, double t0, double t1,
                                   double tol) {
-    while (t1 <= t0) t1 += 2 * pi;
+    // The sweep within one turn, as for arcs: adding turns to t1 until it passes t0 never
+    // ends for a huge t0.
+    double sweep = std::fmod(t1 - t0, 2 * pi);
+    if (sweep <= 0) sweep += 2 * pi;
+    if (!std::isfinite(sweep)) throw InputError("ELLIPSE start and end parameters are not finite numbers");
     const Vec2d minor = left_normal(major) * ratio;
     auto curve = [&](double t) { return centre + major * std::cos(t) + minor * std::sin(t); };
-    // Quarter-turn breakpoints keep every refined interval free of a full half-period.
+    // Quarter-turn breakpoints keep every refined interval free of a full half-period;
+    // counted rather than stepped, as t0 + pi / 2 is t0 itself for a huge t0.
+    const int quarters = int(std::ceil(sweep / (pi / 2)));
     std::vector<double> breaks{t0};
-    while (breaks.back() + pi / 2 < t1) breaks.push_back(breaks.back() + pi / 2);
-    breaks.push_back(t1);
+    for (int i = 1; i < quarters; ++i) breaks.push_back(t0 + sweep * i / quarters);
+    breaks.push_back(t0 + sweep);
     return tessellate(curve, breaks, tol);
 }
 
