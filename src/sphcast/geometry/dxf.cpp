@@ -95,11 +95,19 @@ Piece piece_of(const DxfEntity& e, double tol) {
     }
     if (e.mirrored)
         for (Vec2d& x : p.points) x[0] = -x[0];
+    for (const Vec2d& x : p.points)
+        if (!std::isfinite(x[0]) || !std::isfinite(x[1]))
+            throw InputError("a " + e.name + " on layer '" + e.layer +
+                             "' has coordinates too large to compute with; check its values and the drawing units");
     return p;
 }
 
+// Each curve is capped in tessellate.cpp; this caps a file of many such curves.
+constexpr std::size_t max_drawing_points = 2000000;
+
 std::vector<Piece> wall_pieces(const DxfDrawing& d, const DxfOptions& o, double tol) {
     std::vector<Piece> pieces;
+    std::size_t points = 0;
     for (const DxfEntity& e : d.entities) {
         if (!on_wall_layer(e, o)) continue;
         try {
@@ -107,6 +115,10 @@ std::vector<Piece> wall_pieces(const DxfDrawing& d, const DxfOptions& o, double 
         } catch (const InputError& err) {
             throw InputError(std::string(err.what()) + " (entity " + e.name + " on layer '" + e.layer + "')");
         }
+        points += pieces.back().points.size();
+        if (points > max_drawing_points)
+            throw InputError("the wall entities need more than " + std::to_string(max_drawing_points) +
+                             " points at the chord tolerance; check the drawing units or raise the tolerance");
     }
     if (pieces.empty())
         throw InputError("no entities on the wall layer '" + o.wall_layer + "'; " + layer_list(d) +
@@ -127,6 +139,10 @@ std::optional<InletSegment> inlet_segment(const DxfDrawing& d, const DxfOptions&
         throw InputError("the inlet layer '" + o.inlet_layer + "' holds " + std::to_string(found.size()) +
                          " entities; it must hold one straight LINE across the gate");
     const auto& p = found.front().points;
+    // A POLYLINE without vertices reads as no points at all.
+    if (p.size() < 2)
+        throw InputError("the entity on the inlet layer '" + o.inlet_layer + "' has " + std::to_string(p.size()) +
+                         " points; draw the inlet as one LINE across the gate");
     const InletSegment s{p.front(), p.back()};
     for (const Vec2d& x : p)
         if (found.front().closed || norm(closest_on_segment(x, s.a, s.b) - x) > tol)
