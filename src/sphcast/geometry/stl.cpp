@@ -1,5 +1,6 @@
 #include "sphcast/geometry/stl.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -72,12 +73,22 @@ SurfaceMesh parse_ascii(const std::string& bytes, const std::filesystem::path& f
     return m;
 }
 
+// Binary files can hold NaN and infinity, which nothing downstream can order or measure.
+void require_finite(const SurfaceMesh& m, const std::filesystem::path& file) {
+    for (std::size_t i = 0; i < m.vertices.size(); ++i)
+        for (int a = 0; a < 3; ++a)
+            if (!std::isfinite(m.vertices[i][a]))
+                throw InputError(file.string() + ": STL vertex " + std::to_string(i + 1) +
+                                 " has a coordinate that is not a finite number; the file is damaged");
+}
+
 }  // namespace
 
 SurfaceMesh read_stl(const std::filesystem::path& file) {
     const std::string bytes = read_all(file);
     SurfaceMesh m = looks_binary(bytes) ? parse_binary(bytes) : parse_ascii(bytes, file);
     if (m.triangles.empty()) throw InputError(file.string() + ": the STL file has no triangles");
+    require_finite(m, file);
     return m;
 }
 
