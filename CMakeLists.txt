@@ -16,6 +16,15 @@ if(SPHCAST_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
 endif()
 add_compile_options(-Wall -Wextra)
 
+# `make sanitize`: every target with AddressSanitizer and UBSan, any UB fatal so that a
+# test fails on it; -O1 keeps the instrumented unit tests fast enough for CI.
+option(SPHCAST_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(SPHCAST_SANITIZE)
+  set(SPHCAST_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${SPHCAST_SANITIZER_FLAGS} -O1 -g)
+  add_link_options(${SPHCAST_SANITIZER_FLAGS})
+endif()
+
 find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -41,14 +50,29 @@ target_link_libraries(sphcast PRIVATE sphcast_lib)
 enable_testing()
 find_package(GTest REQUIRED)
 file(GLOB SPHCAST_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp tests/validation/*.cpp)
+# The fuzz targets, shared by the unit tests and the longer-running sphcast_fuzz (`make fuzz`).
+file(GLOB SPHCAST_FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/*.cpp)
+list(FILTER SPHCAST_FUZZ_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+add_library(sphcast_fuzz_lib STATIC ${SPHCAST_FUZZ_SOURCES})
+target_link_libraries(sphcast_fuzz_lib PUBLIC sphcast_lib)
+add_executable(sphcast_fuzz tests/fuzz/main.cpp)
+target_link_libraries(sphcast_fuzz PRIVATE sphcast_fuzz_lib)
+target_compile_definitions(sphcast_fuzz PRIVATE SPHCAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 add_executable(sphcast_tests ${SPHCAST_TESTS})
-target_link_libraries(sphcast_tests PRIVATE sphcast_lib GTest::gtest GTest::gtest_main)
+target_link_libraries(sphcast_tests PRIVATE sphcast_lib sphcast_fuzz_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(sphcast_tests PRIVATE
   SPHCAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   SPHCAST_BINARY="$<TARGET_FILE:sphcast>")
 add_dependencies(sphcast_tests sphcast)
 include(GoogleTest)
-gtest_discover_tests(sphcast_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+# Sanitized binaries list their tests only when ctest runs, so the build never runs them.
+if(SPHCAST_SANITIZE)
+  set(SPHCAST_DISCOVERY_MODE PRE_TEST)
+else()
+  set(SPHCAST_DISCOVERY_MODE POST_BUILD)
+endif()
+gtest_discover_tests(sphcast_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${SPHCAST_DISCOVERY_MODE} PROPERTIES TIMEOUT 900)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
