@@ -115,5 +115,19 @@ TEST(FuzzRegression, StlWithNanCornerThrowsInputError) {
         << message;
 }
 
+// FLT_MAX welded at 1e-9: the grid cell index did not fit in int64 (undefined behaviour,
+// seen by UBSan in `make sanitize`).
+TEST(FuzzRegression, StlWeldOfHugeCoordinateIsDefined) {
+    const fuzz::TempDir dir("fuzz-regression");
+    std::string bytes = fuzz::binary_cube();
+    const float huge = std::numeric_limits<float>::max();
+    std::memcpy(bytes.data() + 84 + 12, &huge, sizeof huge);
+    const fs::path file = write(dir, "huge.stl", bytes);
+    CadOptions options;
+    options.weld_tolerance = 1e-9;
+    const std::string message = input_error_of([&] { read_cad(file, options); });
+    EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+}
+
 }  // namespace
 }  // namespace sphcast

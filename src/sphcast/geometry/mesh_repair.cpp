@@ -40,7 +40,9 @@ std::vector<std::uint32_t> merge_within(const std::vector<Vec3d>& v, double tole
     std::vector<std::uint32_t> rep(v.size());
     for (std::uint32_t n = 0; n < v.size(); ++n) {
         std::array<std::int64_t, 3> c;
-        for (int a = 0; a < 3; ++a) c[a] = std::int64_t(std::floor(v[n][a] / tolerance));
+        // Clamped in double: a coordinate beyond tolerance * 2^63 would not convert (undefined
+        // behaviour), and the key keeps 21 bits per axis anyway.
+        for (int a = 0; a < 3; ++a) c[a] = std::int64_t(std::clamp(std::floor(v[n][a] / tolerance), -4e18, 4e18));
         rep[n] = n;
         for (int i = -1; i <= 1 && rep[n] == n; ++i)
             for (int j = -1; j <= 1 && rep[n] == n; ++j)
