@@ -1,9 +1,16 @@
 # The two commands: `make demo` (install packages, build, run the default case) and `make test`.
+# CI also runs `make sanitize`; `make fuzz` fuzzes the readers for FUZZ_SECONDS.
 BUILD ?= build
 JOBS ?= 2
 CASE ?= cases/dam_break_2d.yaml
 
-.PHONY: deps build demo test bench clean
+SANITIZE_BUILD ?= build-sanitize
+# The unit tests only: the validation runs take minutes even unsanitized, and a timing
+# bound means nothing under the sanitizers.
+SANITIZE_FILTER ?= -Validation*:SChannel*:InletChannel*:SurfaceMesh.QueriesAreFast
+FUZZ_SECONDS ?= 60
+
+.PHONY: deps build demo test sanitize fuzz bench clean
 
 deps:
 	./scripts/install-deps.sh
@@ -19,8 +26,21 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j 1
 
+# AddressSanitizer and UBSan; the suppressions cover leaks inside libgomp, gmsh and OpenCASCADE only.
+sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DSPHCAST_SANITIZE=ON
+	cmake --build $(SANITIZE_BUILD) -j $(JOBS) --target sphcast_tests
+	ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:check_initialization_order=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0 \
+	UBSAN_OPTIONS=print_stacktrace=1 \
+	$(SANITIZE_BUILD)/sphcast_tests --gtest_filter='$(SANITIZE_FILTER)'
+
+# Failing inputs land in fuzz-failures/; each failure prints how to replay it.
+fuzz: build
+	$(BUILD)/sphcast_fuzz --seconds $(FUZZ_SECONDS)
+
 bench: build
 	$(BUILD)/sphcast_bench --benchmark_counters_tabular=true
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) $(SANITIZE_BUILD) out fuzz-failures
