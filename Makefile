@@ -2,12 +2,13 @@
 # CI also runs `make sanitize`; `make fuzz` fuzzes the readers for FUZZ_SECONDS.
 BUILD ?= build
 JOBS ?= 2
-CASE ?= cases/dam_break_2d.yaml
+CASE ?= cases/s_channel_2d.yaml
+DEMO_OUT ?= out/demo
 
 SANITIZE_BUILD ?= build-sanitize
 # The unit tests only: the validation runs take minutes even unsanitized, and a timing
 # bound means nothing under the sanitizers.
-SANITIZE_FILTER ?= -Validation*:SChannel*:InletChannel*:SurfaceMesh.QueriesAreFast
+SANITIZE_FILTER ?= -Validation*:SChannel*:InletChannel*:Fill3D*:SurfaceMesh.QueriesAreFast
 FUZZ_SECONDS ?= 60
 
 .PHONY: deps build demo test sanitize fuzz bench clean
@@ -20,8 +21,9 @@ build: deps
 	cmake --build $(BUILD) -j $(JOBS)
 
 demo: build
-	$(BUILD)/sphcast run $(CASE) --out out/demo --overwrite
-	@echo "outputs in out/demo: open out/demo/particles.pvd in ParaView; figures in out/demo/summary.json"
+	$(BUILD)/sphcast run $(CASE) --out $(DEMO_OUT) --overwrite --threads $(JOBS)
+	@echo "pictures: $(DEMO_OUT)/snapshots.png (the paper's four times), $(DEMO_OUT)/fill_time.png, $(DEMO_OUT)/pictures/*.png"
+	@echo "ParaView: $(DEMO_OUT)/particles.pvd and $(DEMO_OUT)/fill.vti; figures: $(DEMO_OUT)/summary.json, series.csv, voids.csv"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j 1
