@@ -1,4 +1,5 @@
-// sphcast command line: arguments -> library calls -> exit code (0 ok, 1 run failed, 2 bad input).
+// sphcast command line: arguments -> library calls -> exit code (0 ok, 1 run failed, 2 bad input,
+// 130 / 143 stopped by SIGINT / SIGTERM with a checkpoint to resume from).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "sphcast/core/error.hpp"
 #include "sphcast/run/fig5_study.hpp"
 #include "sphcast/run/runner.hpp"
+#include "sphcast/run/stop_signal.hpp"
 #include "sphcast/setup/case_setup.hpp"
 
 namespace {
@@ -21,6 +23,9 @@ constexpr const char* usage = R"(sphcast — SPH simulation of mould filling (He
 
 usage:
   sphcast run CASE.yaml [--out DIR] [--set KEY=VALUE]... [--threads N] [--overwrite] [--quiet]
+                       [--checkpoint-every X]
+  sphcast resume DIR [--threads N] [--quiet] [--checkpoint-every X]
+                                                  continue the run in DIR from DIR/checkpoint.bin
   sphcast check CASE.yaml [--set KEY=VALUE]...   validate; print particle counts, dt and memory
   sphcast study fig5 CASE.yaml [--out DIR] [--set KEY=VALUE]...
                                                   the paper's Fig. 5: four runs with and without
@@ -32,13 +37,22 @@ run writes into DIR (default: out/<case name>): case.yaml (the resolved case), s
 summary.json and particles/*.vtu indexed by particles.pvd (open it in ParaView); with a die
 drawing also pictures/*.png, snapshots.png, fill_time.png, fill.vti and voids.csv.
 An output folder that holds an earlier run is refused unless --overwrite is given.
+--checkpoint-every X writes DIR/checkpoint.bin every X simulated seconds (e.g. 0.01) or every
+X of wall-clock time (30s, 10min, 2h). Ctrl-C (SIGINT) or SIGTERM stops a run after its current
+step and writes the checkpoint; `sphcast resume DIR` then finishes it exactly as if it had not
+stopped. A run that goes unstable (NaN, particles escaping, density or time step collapse)
+stops with a message naming the time and the setting to change, keeping its outputs and its
+last checkpoint.
 The case format is documented in docs/case-format.md.
-exit codes: 0 success, 1 the run failed, 2 bad input.
+exit codes: 0 success, 1 the run failed, 2 bad input, 130 stopped by SIGINT, 143 by SIGTERM
+(both resumable).
 )";
 
 struct Args {
     std::string command, study, case_file, out_dir;
     std::vector<std::string> overrides;
+    sphcast::CheckpointEvery checkpoint_every;
+    std::size_t stop_after_steps = 0;  // hidden: stop as if interrupted after N steps (tests)
     int threads = 0;
     bool overwrite = false, quiet = false;
 };
@@ -59,6 +73,11 @@ Args parse(int argc, char** argv) {
             const std::string v = value_of(i, argc, argv);
             try { a.threads = std::stoi(v); } catch (...) { a.threads = -1; }
             if (a.threads < 1) throw sphcast::InputError("--threads needs a whole number >= 1 (got '" + v + "')");
+        } else if (s == "--checkpoint-every") a.checkpoint_every = sphcast::parse_checkpoint_every(value_of(i, argc, argv));
+        else if (s == "--stop-after-steps") {
+            const std::string v = value_of(i, argc, argv);
+            try { a.stop_after_steps = std::stoul(v); } catch (...) { a.stop_after_steps = 0; }
+            if (a.stop_after_steps < 1) throw sphcast::InputError("--stop-after-steps needs a whole number >= 1");
         } else if (s == "--overwrite") a.overwrite = true;
         else if (s == "--quiet") a.quiet = true;
         else if (s.rfind("--", 0) == 0) throw sphcast::InputError("unknown option " + s + " (see sphcast --help)");
@@ -115,8 +134,40 @@ int run_study(const Args& a, const sphcast::Case& c) {
     return 0;
 }
 
+// Prints how the run ended; a stopped run's exit code is 128 + the signal (0 for the test hook).
+int finish_run(const Args& a, const sphcast::RunOptions& o, const sphcast::RunReport& r) {
+    if (r.stopped_early) {
+        std::cerr << "sphcast: stopped at t = " << r.at("end_time") << " s (step " << r.at("steps") << "); checkpoint "
+                  << (o.out_dir / "checkpoint.bin").string() << " written; continue with: sphcast resume "
+                  << o.out_dir.string() << "\n";
+        return r.stop_signal != 0 ? 128 + r.stop_signal : 0;
+    }
+    if (!a.quiet) {
+        std::cerr << "sphcast: done in " << r.at("wall_seconds") << " s, " << r.at("steps") << " steps, "
+                  << r.at("particle_steps_per_second") << " particle-steps/s; outputs in " << o.out_dir.string() << "\n";
+        for (const auto& [k, v] : r.figures) std::cerr << "  " << k << " = " << v << "\n";
+    }
+    return 0;
+}
+
+sphcast::RunOptions run_options(const Args& a) {
+    sphcast::RunOptions o;
+    o.overwrite = a.overwrite;
+    o.checkpoint_every = a.checkpoint_every;
+    o.stop_after_steps = a.stop_after_steps;
+    if (!a.quiet) o.progress = [](const std::string& line) { std::cerr << "sphcast: " << line << "\n"; };
+    return o;
+}
+
 int run(const Args& a) {
     if (a.command == "schema") { std::cout << sphcast::schema_markdown(); return 0; }
+    if (a.command == "resume") {
+        if (a.case_file.empty()) throw sphcast::InputError("sphcast resume needs the folder of a run (see sphcast --help)");
+        sphcast::RunOptions o = run_options(a);
+        o.out_dir = a.case_file;
+        sphcast::install_stop_handlers();
+        return finish_run(a, o, sphcast::resume_case(o.out_dir, o, a.threads));
+    }
     if (a.command != "run" && a.command != "check" && a.command != "study")
         throw sphcast::InputError(a.command.empty() ? std::string("no command given (see sphcast --help)")
                                                     : "unknown command '" + a.command + "' (see sphcast --help)");
@@ -128,17 +179,10 @@ int run(const Args& a) {
         return 0;
     }
     if (a.command == "study") return run_study(a, c);
-    sphcast::RunOptions o;
+    sphcast::RunOptions o = run_options(a);
     o.out_dir = a.out_dir.empty() ? "out/" + c.name : a.out_dir;
-    o.overwrite = a.overwrite;
-    if (!a.quiet) o.progress = [](const std::string& line) { std::cerr << "sphcast: " << line << "\n"; };
-    const sphcast::RunReport r = sphcast::run_case(c, o);
-    if (!a.quiet) {
-        std::cerr << "sphcast: done in " << r.at("wall_seconds") << " s, " << r.at("steps") << " steps, "
-                  << r.at("particle_steps_per_second") << " particle-steps/s; outputs in " << o.out_dir.string() << "\n";
-        for (const auto& [k, v] : r.figures) std::cerr << "  " << k << " = " << v << "\n";
-    }
-    return 0;
+    sphcast::install_stop_handlers();
+    return finish_run(a, o, sphcast::run_case(c, o));
 }
 
 }  // namespace

@@ -235,6 +235,17 @@ LastToFill<D> OccupancyGrid<D>::last_to_fill(double fraction) const {
     return out;
 }
 
+template <int D>
+void OccupancyGrid<D>::restore(std::vector<std::uint8_t> metal, std::vector<double> fill_times) {
+    if (metal.size() != cell_count() || fill_times.size() != cell_count())
+        throw InputError("occupancy state of " + std::to_string(metal.size()) + " cells does not fit a grid of " +
+                         std::to_string(cell_count()) + " cells");
+    metal_ = std::move(metal);
+    fill_time_ = std::move(fill_times);
+    metal_count_ = 0;
+    for (std::size_t c : cavity_list_) metal_count_ += metal_[c];
+}
+
 template class OccupancyGrid<2>;
 template class OccupancyGrid<3>;
 

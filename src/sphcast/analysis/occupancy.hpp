@@ -72,6 +72,10 @@ public:
     const std::vector<std::uint8_t>& metal_flags() const { return metal_; }
     const std::vector<double>& fill_times() const { return fill_time_; }
 
+    // Puts back the metal flags and fill times of an earlier sample (a resumed run).
+    // Throws InputError unless both have one entry per cell.
+    void restore(std::vector<std::uint8_t> metal, std::vector<double> fill_times);
+
     std::size_t cavity_cells() const { return cavity_list_.size(); }
     std::size_t metal_cells() const { return metal_count_; }
     // Metal cavity cells / cavity cells at the latest sample (0 before any sample).

@@ -78,6 +78,29 @@ std::size_t Inlet<D>::advance(ParticleSet<D>& p, double t, double dt) {
     return added;
 }
 
+template <int D>
+void Inlet<D>::save(BinaryWriter& out) const {
+    out.vec(home_);
+    out.pod(first_id_);
+    out.pod(travel_);
+    out.pod(std::uint64_t(spawned_));
+    out.pod(injected_kinetic_);
+    out.pod(injected_moment_);
+}
+
+template <int D>
+void Inlet<D>::load(BinaryReader& in) {
+    auto home = in.vec<Vec<D, double>>();
+    if (home.size() != home_.size()) in.fail("an inlet of " + std::to_string(home.size()) + " particles, this case has " +
+                                             std::to_string(home_.size()));
+    home_ = std::move(home);
+    first_id_ = in.pod<std::uint32_t>();
+    travel_ = in.pod<double>();
+    spawned_ = std::size_t(in.pod<std::uint64_t>());
+    injected_kinetic_ = in.pod<double>();
+    injected_moment_ = in.pod<Vec<D, double>>();
+}
+
 template class Inlet<2>;
 template class Inlet<3>;
 

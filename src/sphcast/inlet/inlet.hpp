@@ -10,6 +10,7 @@
 
 #include "sphcast/inlet/inlet_shape.hpp"
 #include "sphcast/inlet/shot_profile.hpp"
+#include "sphcast/output/binary_stream.hpp"
 #include "sphcast/particles/particle_set.hpp"
 
 namespace sphcast {
@@ -43,6 +44,11 @@ public:
     double travel() const { return travel_; }  // of the inlet set from home, in [0, row spacing)
     // Upstream extent of the inlet set from the gate: the feeding duct must be this long.
     double depth() const { return (double(virtual_rows_) + 1.5) * shape_.row_spacing; }
+
+    // The moving state (travel, counts, sums, home positions) for checkpoints; load throws
+    // InputError if the saved inlet does not match this one's shape.
+    void save(BinaryWriter& out) const;
+    void load(BinaryReader& in);
 
 private:
     void move_to_travel(ParticleSet<D>& p, double velocity) const;

@@ -14,11 +14,13 @@ public:
     // Rewrites the whole collection atomically, so it is valid even if the run stops later.
     void write(const std::filesystem::path& path) const;
 
-private:
     struct Entry {
         double time;
         std::string file;
     };
+    const std::vector<Entry>& entries() const { return entries_; }
+
+private:
     std::vector<Entry> entries_;
 };
 

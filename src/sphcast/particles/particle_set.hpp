@@ -93,17 +93,23 @@ struct ParticleSet {
 
     // Calls f(field) for every per-particle field, so reordering and resizing stay in one place.
     template <typename F>
-    void for_each_field(F&& f) {
-        f(position); f(velocity_half); f(density_half); f(velocity); f(density); f(pressure);
-        f(acceleration); f(density_rate); f(xsph_velocity); f(strain_rate);
-        f(mass); f(kind); f(wall_normal); f(wall_depth); f(id);
-    }
+    void for_each_field(F&& f) { fields_of(*this, f); }
+    template <typename F>
+    void for_each_field(F&& f) const { fields_of(*this, f); }
 
     // Bytes held per particle by the fields above (capacity, not just size).
     std::size_t bytes() {
         std::size_t b = 0;
         for_each_field([&](auto& v) { b += v.capacity() * sizeof(v[0]); });
         return b;
+    }
+
+private:
+    template <typename Self, typename F>
+    static void fields_of(Self& s, F& f) {
+        f(s.position); f(s.velocity_half); f(s.density_half); f(s.velocity); f(s.density); f(s.pressure);
+        f(s.acceleration); f(s.density_rate); f(s.xsph_velocity); f(s.strain_rate);
+        f(s.mass); f(s.kind); f(s.wall_normal); f(s.wall_depth); f(s.id);
     }
 };
 

@@ -8,6 +8,7 @@
 
 #include "sphcast/analysis/occupancy.hpp"
 #include "sphcast/case/case.hpp"
+#include "sphcast/output/binary_stream.hpp"
 #include "sphcast/output/csv.hpp"
 #include "sphcast/setup/case_setup.hpp"
 
@@ -27,6 +28,9 @@ public:
     void write(const std::filesystem::path& dir, bool pictures, int picture_width) const;
     void add_figures(std::map<std::string, double>& figures) const;
     const OccupancyGrid<D>& grid() const { return grid_; }
+    // The grid's flags and fill times, the sampling clock, the voids history and the fill time.
+    void save(BinaryWriter& out) const;
+    void load(BinaryReader& in);
 
 private:
     const Case& c_;

@@ -24,7 +24,12 @@
 #include "sphcast/run/validation_probe.hpp"
 #include "sphcast/output/particle_pictures.hpp"
 #include "sphcast/output/png.hpp"
+#include "sphcast/particles/particle_io.hpp"
+#include "sphcast/output/csv_io.hpp"
+#include "sphcast/run/checkpoint_file.hpp"
 #include "sphcast/run/fill_monitor.hpp"
+#include "sphcast/run/run_guard.hpp"
+#include "sphcast/run/stop_signal.hpp"
 #include "sphcast/setup/case_setup.hpp"
 
 namespace fs = std::filesystem;
@@ -81,23 +86,34 @@ Vec<D, double> gravity_of(const Case& c) {
 template <int D>
 class CaseRun {
 public:
-    CaseRun(const Case& c, const RunOptions& o) : c_(c), o_(o), series_(series_columns(c)) {}
+    // resume: continue from o.out_dir's checkpoint instead of starting at the case's start.
+    CaseRun(const Case& c, const RunOptions& o, bool resume = false)
+        : c_(c), o_(o), resume_(resume), series_(series_columns(c)) {}
 
     RunReport run() {
         CaseSetup<D> setup = build_case_setup<D>(c_);
         cavity_ = std::move(setup.cavity);
         if (cavity_ && c_.fill.enabled) fill_.emplace(c_, *cavity_);
+        RunGuard<D> guard(c_, setup.particles);
         Simulation<D> sim(c_, std::move(setup.particles), setup.domain, std::move(setup.inlet));
         auto probe = make_validation_probe<D>(c_);
         const OutputClock clock(c_);
         const auto t0 = std::chrono::steady_clock::now();
         auto last_note = t0;
-        output(sim);
-        double next = clock.next_after(sim.time());
-        std::size_t particle_steps = 0;
+        if (resume_) {
+            if (probe) throw InputError("a case with a validation section cannot be resumed; run it again from the start");
+            load_checkpoint(sim);
+        } else {
+            output(sim);
+            next_ = clock.next_after(sim.time());
+        }
+        double& next = next_;
+        CheckpointClock checkpoints(o_.checkpoint_every, sim.time());
+        std::size_t steps_here = 0;
         while (sim.time() < c_.end_time * (1 - 1e-12)) {
             sim.step(next);
-            particle_steps += sim.particles().size();
+            guard.check(sim);
+            particle_steps_ += sim.particles().size();
             if (probe) probe->sample(sim.time(), sim.particles());
             if (fill_) fill_->maybe_sample(sim.time(), sim.particles());
             const bool full = fill_ && c_.fill.stop_fraction > 0 && fill_->fill_fraction() >= c_.fill.stop_fraction;
@@ -115,8 +131,13 @@ public:
                 if (fill_) s << ", fill " << std::fixed << std::setprecision(1) << 100 * fill_->fill_fraction() << " %";
                 o_.progress(s.str());
             }
+            // Checkpoints only from states the guard passed, after the step's outputs.
+            const int signal = stop_signal();
+            const bool stop = signal != 0 || (o_.stop_after_steps > 0 && ++steps_here >= o_.stop_after_steps);
+            if (o_.write_files && (checkpoints.due(sim.time()) || stop)) save_checkpoint(sim, t0);
+            if (stop) return stopped(sim, signal);
         }
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double wall = wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         RunReport r;
         auto& f = r.figures;
         const auto& p = sim.particles();
@@ -126,7 +147,7 @@ public:
         f["particles"] = double(p.size());
         f["fluid_particles"] = double(p.count(Kind::fluid));
         f["wall_particles"] = double(p.count(Kind::wall));
-        f["particle_steps_per_second"] = double(particle_steps) / std::max(wall, 1e-9);
+        f["particle_steps_per_second"] = double(particle_steps_) / std::max(wall, 1e-9);
         f["bytes_per_particle"] = double(sim.bytes()) / double(p.size());
         f["peak_memory_bytes"] = double(peak_resident_bytes());
         f["max_density_deviation"] = sim.max_density_deviation();
@@ -145,6 +166,69 @@ public:
     }
 
 private:
+    // A sheet snapshot, kept as particles so a resumed run can draw snapshots.png too.
+    struct SheetShot {
+        ParticleSet<D> particles;
+        std::string title;
+    };
+
+    RunReport stopped(const Simulation<D>& sim, int signal) const {
+        RunReport r;
+        r.stopped_early = true;
+        r.stop_signal = signal;
+        r.figures["end_time"] = sim.time();
+        r.figures["steps"] = double(sim.steps());
+        return r;
+    }
+
+    // Everything the loop carries from one step to the next, after that step's outputs.
+    void save_checkpoint(const Simulation<D>& sim, std::chrono::steady_clock::time_point t0) const {
+        BinaryWriter out;
+        sim.save(out);
+        out.pod(next_);
+        out.pod(std::uint64_t(snapshots_));
+        out.pod(std::uint64_t(particle_steps_));
+        out.pod(wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        save_csv_rows(out, series_);
+        out.pod(std::uint64_t(pvd_.entries().size()));
+        for (const auto& e : pvd_.entries()) { out.pod(e.time); out.text(e.file); }
+        out.pod(std::uint64_t(sheet_.size()));
+        for (const SheetShot& shot : sheet_) { save_particles(out, shot.particles); out.text(shot.title); }
+        out.pod(std::uint8_t(fill_.has_value()));
+        if (fill_) fill_->save(out);
+        write_checkpoint(checkpoint_path(o_.out_dir), c_, out);
+    }
+
+    void load_checkpoint(Simulation<D>& sim) {
+        BinaryReader in = read_checkpoint(checkpoint_path(o_.out_dir), c_);
+        sim.load(in);
+        next_ = in.pod<double>();
+        snapshots_ = std::size_t(in.pod<std::uint64_t>());
+        particle_steps_ = std::size_t(in.pod<std::uint64_t>());
+        wall_before_ = in.pod<double>();
+        load_csv_rows(in, series_);
+        const std::uint64_t entries = in.count(sizeof(double) + sizeof(std::uint64_t));
+        for (std::uint64_t k = 0; k < entries; ++k) {
+            const double t = in.pod<double>();
+            pvd_.add(t, in.text());
+        }
+        const std::uint64_t shots = in.count(1);
+        for (std::uint64_t k = 0; k < shots; ++k) {
+            ParticleSet<D> p = load_particles<D>(in);
+            sheet_.push_back({std::move(p), in.text()});
+        }
+        const bool had_fill = in.pod<std::uint8_t>() != 0;
+        if (had_fill != fill_.has_value()) in.fail("the saved run and this case differ in having a fill monitor");
+        if (fill_) fill_->load(in);
+        if (!in.at_end()) in.fail("bytes left over after the run's state");
+    }
+
+    OrthoView view() const {
+        OrthoView v;
+        for (int a = 0; a < 3; ++a) { v.direction[a] = c_.view_direction[a]; v.up[a] = c_.view_up[a]; }
+        return v;
+    }
+
     static std::vector<std::string> series_columns(const Case& c) {
         std::vector<std::string> cols{"time", "dt", "step", "particles", "fluid_particles", "total_mass",
                                       "kinetic_energy", "potential_energy", "total_energy", "max_density_deviation",
@@ -210,15 +294,14 @@ private:
         series_.write(o_.out_dir / "series.csv");
         char name[64];
         if (c_.write_png && cavity_) {
-            OrthoView view;
-            for (int a = 0; a < 3; ++a) { view.direction[a] = c_.view_direction[a]; view.up[a] = c_.view_up[a]; }
+            const std::string title = snapshot_title(sim.time(), fill);
             const PlotFrame frame = particle_frame<D>(p, picture_field_of(c_.picture_field), c_.spacing, cavity_->outlines,
-                                                      snapshot_title(sim.time(), fill), view);
+                                                      title, view());
             std::snprintf(name, sizeof name, "pictures/frame_%06zu.png", snapshots_);
             PictureOptions o;
             o.width_px = c_.picture_width;
             write_frame_png(o_.out_dir / name, frame, o);
-            if (is_sheet_time(sim.time())) sheet_.push_back(frame);
+            if (is_sheet_time(sim.time())) sheet_.push_back({p, title});
         }
         if (c_.write_vtu) {
             std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", snapshots_);
@@ -241,10 +324,14 @@ private:
     // The paper's four snapshot times side by side (its Table 1 and Fig. 4).
     void write_sheet() const {
         if (sheet_.empty()) return;
+        std::vector<PlotFrame> frames;
+        for (const SheetShot& shot : sheet_)
+            frames.push_back(particle_frame<D>(shot.particles, picture_field_of(c_.picture_field), c_.spacing,
+                                               cavity_->outlines, shot.title, view()));
         PictureOptions o;
         o.width_px = c_.picture_width;
         o.heading = c_.name + ": " + c_.picture_field;
-        write_sheet_png(o_.out_dir / "snapshots.png", sheet_, 2, o);
+        write_sheet_png(o_.out_dir / "snapshots.png", frames, 2, o);
     }
 
     void write_summary(const RunReport& r) const {
@@ -258,12 +345,16 @@ private:
 
     const Case& c_;
     const RunOptions& o_;
+    bool resume_;
     CsvTable series_;
     std::optional<Cavity<D>> cavity_;
     std::optional<FillMonitor<D>> fill_;
-    std::vector<PlotFrame> sheet_;
+    std::vector<SheetShot> sheet_;
     PvdIndex pvd_;
     std::size_t snapshots_ = 0;
+    double next_ = 0;               // the next output time
+    std::size_t particle_steps_ = 0;
+    double wall_before_ = 0;        // wall-clock seconds of the run before its last resume
 };
 
 }  // namespace
@@ -276,6 +367,18 @@ RunReport run_case(const Case& c, const RunOptions& o) {
     if (c.threads > 0) omp_set_num_threads(c.threads);
     if (c.dimension == 2) return CaseRun<2>(c, o).run();
     return CaseRun<3>(c, o).run();
+}
+
+RunReport resume_case(const fs::path& dir, RunOptions o, int threads) {
+    const fs::path case_file = dir / "case.yaml";
+    if (!fs::exists(case_file)) throw InputError(dir.string() + " holds no case.yaml; is it the folder of a run?");
+    Case c = read_case(case_file.string());
+    if (threads > 0) c.threads = threads;
+    o.out_dir = dir;
+    o.write_files = true;
+    if (c.threads > 0) omp_set_num_threads(c.threads);
+    if (c.dimension == 2) return CaseRun<2>(c, o, true).run();
+    return CaseRun<3>(c, o, true).run();
 }
 
 }  // namespace sphcast

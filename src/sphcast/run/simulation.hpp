@@ -11,6 +11,7 @@
 #include "sphcast/inlet/inlet.hpp"
 #include "sphcast/integrate/time_step.hpp"
 #include "sphcast/neighbours/cell_grid.hpp"
+#include "sphcast/output/binary_stream.hpp"
 #include "sphcast/particles/particle_set.hpp"
 #include "sphcast/physics/rates.hpp"
 
@@ -44,6 +45,12 @@ public:
     double outflow_mass() const { return outflow_mass_; }
     std::size_t outflow_particles() const { return outflow_particles_; }
     std::size_t bytes() { return p_.bytes() + grid_.bytes(); }
+
+    // The whole state after a step (simulation/checkpoint.cpp): particles in their current
+    // order, the clock, the density figures, the outflow and the inlet. Loading it into a
+    // Simulation built from the same case continues bit for bit like the run that saved it.
+    void save(BinaryWriter& out) const;
+    void load(BinaryReader& in);
 
 private:
     void reinitialise_density();
