@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <omp.h>
+#include <unistd.h>
 
 #include "sphcast/case/reader.hpp"
 #include "sphcast/case/schema.hpp"
@@ -22,7 +23,7 @@ namespace {
 constexpr const char* usage = R"(sphcast — SPH simulation of mould filling (He, Zhou, Cao, Chen 2011)
 
 usage:
-  sphcast run CASE.yaml [--out DIR] [--set KEY=VALUE]... [--threads N] [--overwrite] [--quiet]
+  sphcast run CASE.yaml [--out DIR] [--set KEY=VALUE]... [--threads N] [--overwrite] [--quiet | --verbose]
                        [--checkpoint-every X]
   sphcast resume DIR [--threads N] [--quiet] [--checkpoint-every X]
                                                   continue the run in DIR from DIR/checkpoint.bin
@@ -43,6 +44,9 @@ step and writes the checkpoint; `sphcast resume DIR` then finishes it exactly as
 stopped. A run that goes unstable (NaN, particles escaping, density or time step collapse)
 stops with a message naming the time and the setting to change, keeping its outputs and its
 last checkpoint.
+Messages go to stderr, results to files: on a terminal a live status line (simulated time,
+fill, steps/s, particles, ETA), otherwise a plain line every 5 s; --quiet prints nothing but
+errors, --verbose also each snapshot and checkpoint.
 The case format is documented in docs/case-format.md.
 exit codes: 0 success, 1 the run failed, 2 bad input, 130 stopped by SIGINT, 143 by SIGTERM
 (both resumable).
@@ -54,7 +58,7 @@ struct Args {
     sphcast::CheckpointEvery checkpoint_every;
     std::size_t stop_after_steps = 0;  // hidden: stop as if interrupted after N steps (tests)
     int threads = 0;
-    bool overwrite = false, quiet = false;
+    bool overwrite = false, quiet = false, verbose = false;
 };
 
 std::string value_of(int& i, int argc, char** argv) {
@@ -80,6 +84,7 @@ Args parse(int argc, char** argv) {
             if (a.stop_after_steps < 1) throw sphcast::InputError("--stop-after-steps needs a whole number >= 1");
         } else if (s == "--overwrite") a.overwrite = true;
         else if (s == "--quiet") a.quiet = true;
+        else if (s == "--verbose") a.verbose = true;
         else if (s.rfind("--", 0) == 0) throw sphcast::InputError("unknown option " + s + " (see sphcast --help)");
         else if (a.command.empty()) a.command = s;
         else if (a.command == "study" && a.study.empty()) a.study = s;
@@ -143,6 +148,7 @@ int finish_run(const Args& a, const sphcast::RunOptions& o, const sphcast::RunRe
         return r.stop_signal != 0 ? 128 + r.stop_signal : 0;
     }
     if (!a.quiet) {
+        if (isatty(STDERR_FILENO)) std::cerr << "\r\033[K";
         std::cerr << "sphcast: done in " << r.at("wall_seconds") << " s, " << r.at("steps") << " steps, "
                   << r.at("particle_steps_per_second") << " particle-steps/s; outputs in " << o.out_dir.string() << "\n";
         for (const auto& [k, v] : r.figures) std::cerr << "  " << k << " = " << v << "\n";
@@ -155,7 +161,16 @@ sphcast::RunOptions run_options(const Args& a) {
     o.overwrite = a.overwrite;
     o.checkpoint_every = a.checkpoint_every;
     o.stop_after_steps = a.stop_after_steps;
-    if (!a.quiet) o.progress = [](const std::string& line) { std::cerr << "sphcast: " << line << "\n"; };
+    if (a.quiet) return o;
+    // On a terminal one live line, redrawn twice a second; in a log a plain line every 5 s.
+    if (isatty(STDERR_FILENO)) {
+        o.progress_seconds = 0.5;
+        o.progress = [](const std::string& line) { std::cerr << "\r\033[Ksphcast: " << line << std::flush; };
+    } else {
+        o.progress = [](const std::string& line) { std::cerr << "sphcast: " << line << "\n"; };
+    }
+    const std::string clear = isatty(STDERR_FILENO) ? "\r\033[K" : "";
+    if (a.verbose) o.verbose = [clear](const std::string& line) { std::cerr << clear << "sphcast: " << line << "\n"; };
     return o;
 }
 

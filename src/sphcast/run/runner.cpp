@@ -112,6 +112,7 @@ public:
         std::size_t steps_here = 0;
         while (sim.time() < c_.end_time * (1 - 1e-12)) {
             sim.step(next);
+            ++steps_here;
             guard.check(sim);
             particle_steps_ += sim.particles().size();
             if (probe) probe->sample(sim.time(), sim.particles());
@@ -123,17 +124,13 @@ public:
             }
             if (full) break;
             const auto now = std::chrono::steady_clock::now();
-            if (o_.progress && now - last_note > std::chrono::seconds(5)) {
+            if (o_.progress && std::chrono::duration<double>(now - last_note).count() >= o_.progress_seconds) {
                 last_note = now;
-                std::ostringstream s;
-                s << "t = " << sim.time() << " s of " << c_.end_time << ", step " << sim.steps()
-                  << ", dt = " << sim.last_dt() << " s, " << sim.particles().count(Kind::fluid) << " fluid particles";
-                if (fill_) s << ", fill " << std::fixed << std::setprecision(1) << 100 * fill_->fill_fraction() << " %";
-                o_.progress(s.str());
+                o_.progress(status_line(sim, std::chrono::duration<double>(now - t0).count(), steps_here));
             }
             // Checkpoints only from states the guard passed, after the step's outputs.
             const int signal = stop_signal();
-            const bool stop = signal != 0 || (o_.stop_after_steps > 0 && ++steps_here >= o_.stop_after_steps);
+            const bool stop = signal != 0 || (o_.stop_after_steps > 0 && steps_here >= o_.stop_after_steps);
             if (o_.write_files && (checkpoints.due(sim.time()) || stop)) save_checkpoint(sim, t0);
             if (stop) return stopped(sim, signal);
         }
@@ -197,6 +194,7 @@ private:
         out.pod(std::uint8_t(fill_.has_value()));
         if (fill_) fill_->save(out);
         write_checkpoint(checkpoint_path(o_.out_dir), c_, out);
+        if (o_.verbose) o_.verbose("checkpoint at t = " + std::to_string(sim.time()) + " s: " + checkpoint_path(o_.out_dir).string());
     }
 
     void load_checkpoint(Simulation<D>& sim) {
@@ -254,6 +252,25 @@ private:
         return n;
     }
 
+    // Simulated time, fill, step rate, particles and an ETA: from the fill rate when the run
+    // stops at a fill fraction, else from the rate of simulated time.
+    std::string status_line(const Simulation<D>& sim, double wall, std::size_t steps) const {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(2) << "t = " << 1e3 * sim.time() << " ms of " << 1e3 * c_.end_time << " ms";
+        double progress = (sim.time() - c_.start_time) / (c_.end_time - c_.start_time);
+        if (fill_) {
+            s << ", fill " << std::setprecision(1) << 100 * fill_->fill_fraction() << " %";
+            if (c_.fill.stop_fraction > 0) progress = std::max(progress, fill_->fill_fraction() / c_.fill.stop_fraction);
+        }
+        s << std::setprecision(0) << ", " << double(steps) / std::max(wall, 1e-9) << " steps/s, "
+          << sim.particles().size() << " particles";
+        if (progress > 0.001 && wall > 1) {
+            const double left = wall * (1 - progress) / progress;
+            s << ", ETA " << int(left / 60) << " min " << int(left) % 60 << " s";
+        }
+        return s.str();
+    }
+
     // 2D runs hold masses per unit thickness; reports are for the case's thickness.
     double mass_scale() const { return D == 2 ? c_.geometry_file.thickness : 1.0; }
 
@@ -309,6 +326,7 @@ private:
             pvd_.add(sim.time(), name);
             pvd_.write(o_.out_dir / "particles.pvd");
         }
+        if (o_.verbose) o_.verbose("snapshot " + std::to_string(snapshots_) + " at t = " + std::to_string(sim.time()) + " s");
         ++snapshots_;
     }
 

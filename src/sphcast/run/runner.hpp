@@ -15,7 +15,9 @@ struct RunOptions {
     std::filesystem::path out_dir = "out";
     bool overwrite = false;  // replace an earlier run's files in out_dir
     bool write_files = true; // false: run in memory only (tests, benchmarks)
-    std::function<void(const std::string&)> progress;  // called with one line now and then
+    std::function<void(const std::string&)> progress;  // called with one status line now and then
+    double progress_seconds = 5;                         // wall time between status lines
+    std::function<void(const std::string&)> verbose;    // each snapshot and checkpoint, when set
     // Checkpoints to out_dir/checkpoint.bin (needs write_files); one is always written when
     // the run stops early (SIGINT/SIGTERM, stop_after_steps).
     CheckpointEvery checkpoint_every;

@@ -10,6 +10,7 @@
 #include "sphcast/setup/surface_walls.hpp"
 #include "sphcast/setup/wall_volumes.hpp"
 #include "sphcast/setup/inlet_setup.hpp"
+#include "sphcast/setup/memory_check.hpp"
 #include "sphcast/setup/outline_walls.hpp"
 
 namespace sphcast {
@@ -69,6 +70,8 @@ CaseSetup<D> setup_from_boxes(const Case& c) {
 
 CaseSetup<2> setup_from_drawing(const Case& c) {
     auto outline = std::make_shared<const Outline2D>(read_dxf_outline(c.geometry_file.file, dxf_options_of(c)));
+    check_fits_in_memory(estimate_particles(2, outline->area(), outline->perimeter(), c.spacing, wall_layer_count(c)),
+                         c.spacing, 2, c.geometry_file.file);
     Setup<2> boxes = build_box_setup<2>(c);
     CaseSetup<2> s{std::move(boxes.particles), boxes.domain, std::nullopt, cavity_of(outline)};
     if (c.inlet.active()) {
@@ -122,6 +125,11 @@ void add_surface_walls(ParticleSet<3>& p, const Case& c, const WallPoints& w) {
 CaseSetup<3> setup_from_cad(const Case& c) {
     CadOptions o;
     o.scale = c.geometry_file.scale > 0 ? c.geometry_file.scale : 0.001;
+    // A first mesh at the CAD kernel's own size gives volume and area, so that a die too
+    // large for memory is refused before the fine mesh and the particles are made.
+    const SurfaceMesh coarse = read_cad(c.geometry_file.file, o);
+    check_fits_in_memory(estimate_particles(3, coarse.volume(), coarse.area(), c.spacing, wall_layer_count(c)),
+                         c.spacing, 3, c.geometry_file.file);
     o.mesh_size = c.spacing;
     auto mesh = std::make_shared<const SurfaceMesh>(read_cad(c.geometry_file.file, o));
     Setup<3> boxes = build_box_setup<3>(c);
