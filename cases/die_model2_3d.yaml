@@ -7,7 +7,9 @@ particles:
 fluid:
   density: 2380
   viscosity: 1.3e-3
-  max_velocity: 10.0
+  max_velocity: 30.0         # the two gates are narrower than the sprue: the melt leaves them at
+                             # 20-30 m/s. With 10 (c0 = 100 m/s) the density deviation grew to
+                             # 20 % by 20 ms and the run guard stopped the run at 28.7 ms (72 % full)
 gravity: [0, 0, -9.81]
 time:
   end: 0.08
