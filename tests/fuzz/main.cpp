@@ -14,7 +14,7 @@
 
 #include "runner.hpp"
 #include "targets.hpp"
-#include "temp_dir.hpp"
+#include "../support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using namespace sphcast::fuzz;
@@ -83,7 +83,7 @@ int replay(const NamedTarget& t, std::uint64_t case_seed, const fs::path& failur
 
 int main(int argc, char** argv) {
     const Options o = parse(argc, argv);
-    const TempDir scratch("fuzz");
+    const sphcast::test::TempDir scratch("fuzz");
     std::vector<NamedTarget> targets;
     for (auto& t : shipped_targets(SPHCAST_SOURCE_DIR, scratch.path()))
         if (o.target == "all" || o.target == t.name) targets.push_back(std::move(t));

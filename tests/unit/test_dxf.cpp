@@ -22,6 +22,8 @@
 #error "SPHCAST_SOURCE_DIR must name the source tree (the project's CMake defines it for tests)"
 #endif
 
+#include "../support/temp_dir.hpp"
+
 namespace fs = std::filesystem;
 using namespace sphcast;
 
@@ -33,26 +35,7 @@ constexpr double mm = 1e-3;
 const fs::path s_channel = fs::path(SPHCAST_SOURCE_DIR) / "cases/geometry/s_channel_2d.dxf";
 
 // A fresh folder per test, removed afterwards.
-class TempDir {
-public:
-    TempDir() {
-        static int counter = 0;
-        path_ = fs::temp_directory_path() /
-                ("sphcast-dxf-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    fs::path operator/(const std::string& name) const { return path_ / name; }
-
-private:
-    fs::path path_;
-};
+using test::TempDir;
 
 struct ControlPoint {
     double x, y, w = 1;

@@ -7,13 +7,13 @@
 
 #include "../fuzz/runner.hpp"
 #include "../fuzz/targets.hpp"
-#include "../fuzz/temp_dir.hpp"
+#include "../support/temp_dir.hpp"
 
 namespace sphcast::fuzz {
 namespace {
 
 void expect_contract_holds(const std::string& name, std::size_t count, std::uint64_t run_seed) {
-    const TempDir scratch("fuzz-test-" + name);
+    const test::TempDir scratch("fuzz-test-" + name);
     for (const NamedTarget& t : shipped_targets(SPHCAST_SOURCE_DIR, scratch.path())) {
         if (t.name != name) continue;
         Watchdog watchdog(std::chrono::seconds(20));

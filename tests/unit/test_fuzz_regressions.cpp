@@ -10,7 +10,7 @@
 #include <string>
 
 #include "../fuzz/stl_target.hpp"
-#include "../fuzz/temp_dir.hpp"
+#include "../support/temp_dir.hpp"
 #include "sphcast/case/reader.hpp"
 #include "sphcast/core/error.hpp"
 #include "sphcast/geometry/cad.hpp"
@@ -22,7 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path write(const fuzz::TempDir& dir, const std::string& name, const std::string& bytes) {
+fs::path write(const test::TempDir& dir, const std::string& name, const std::string& bytes) {
     const fs::path file = dir.path() / name;
     std::ofstream(file, std::ios::binary) << bytes;
     return file;
@@ -60,7 +60,7 @@ const std::string entities_tail = "0\nENDSEC\n0\nEOF\n";
 
 // The inlet made an LWPOLYLINE without vertices: inlet_segment read front() of no points (a crash).
 TEST(FuzzRegression, DxfInletWithoutPointsThrowsInputError) {
-    const fuzz::TempDir dir("fuzz-regression");
+    const test::TempDir dir("fuzz-regression");
     const fs::path file = write(dir, "inlet.dxf",
                                 entities_head + "0\nCIRCLE\n8\nWALL\n10\n0\n20\n0\n40\n10\n" +
                                     "0\nLWPOLYLINE\n8\nINLET\n10\n-20\n20\n0\n" + entities_tail);
@@ -71,7 +71,7 @@ TEST(FuzzRegression, DxfInletWithoutPointsThrowsInputError) {
 
 // dxflib allocated the 2^31 - 1 vertices announced and threw std::bad_alloc.
 TEST(FuzzRegression, DxfVertexCountBeyondTheFileThrowsInputError) {
-    const fuzz::TempDir dir("fuzz-regression");
+    const test::TempDir dir("fuzz-regression");
     const fs::path file =
         write(dir, "count.dxf", entities_head + "0\nLWPOLYLINE\n8\nWALL\n90\n2147483647\n10\n0\n20\n0\n" + entities_tail);
     const std::string message = input_error_of([&] { read_dxf_outline(file); });
@@ -83,7 +83,7 @@ TEST(FuzzRegression, DxfVertexCountBeyondTheFileThrowsInputError) {
 // Radius 1e12 mm at the default chord tolerance: 22 million points, a second and 350 MB;
 // 1e13 took minutes.
 TEST(FuzzRegression, DxfHugeArcThrowsInputErrorQuickly) {
-    const fuzz::TempDir dir("fuzz-regression");
+    const test::TempDir dir("fuzz-regression");
     const fs::path file = write(dir, "arc.dxf",
                                 entities_head + "0\nARC\n8\nWALL\n10\n0\n20\n0\n40\n1e13\n50\n0\n51\n180\n" + entities_tail);
     const auto start = std::chrono::steady_clock::now();
@@ -94,7 +94,7 @@ TEST(FuzzRegression, DxfHugeArcThrowsInputErrorQuickly) {
 
 // A start parameter of 1e300: adding turns to the end parameter until it passed the start never ended.
 TEST(FuzzRegression, DxfEllipseWithHugeParameterEnds) {
-    const fuzz::TempDir dir("fuzz-regression");
+    const test::TempDir dir("fuzz-regression");
     const fs::path file = write(dir, "ellipse.dxf",
                                 entities_head + "0\nELLIPSE\n8\nWALL\n10\n0\n20\n0\n11\n10\n21\n0\n40\n0.5\n41\n1e300\n42\n1\n" +
                                     entities_tail);
@@ -104,7 +104,7 @@ TEST(FuzzRegression, DxfEllipseWithHugeParameterEnds) {
 
 // A NaN corner made the weld's lexicographic sort compare inconsistently (undefined behaviour).
 TEST(FuzzRegression, StlWithNanCornerThrowsInputError) {
-    const fuzz::TempDir dir("fuzz-regression");
+    const test::TempDir dir("fuzz-regression");
     std::string bytes = fuzz::binary_cube();
     const float nan = std::numeric_limits<float>::quiet_NaN();
     std::memcpy(bytes.data() + 84 + 12, &nan, sizeof nan);
@@ -118,7 +118,7 @@ TEST(FuzzRegression, StlWithNanCornerThrowsInputError) {
 // FLT_MAX welded at 1e-9: the grid cell index did not fit in int64 (undefined behaviour,
 // seen by UBSan in `make sanitize`).
 TEST(FuzzRegression, StlWeldOfHugeCoordinateIsDefined) {
-    const fuzz::TempDir dir("fuzz-regression");
+    const test::TempDir dir("fuzz-regression");
     std::string bytes = fuzz::binary_cube();
     const float huge = std::numeric_limits<float>::max();
     std::memcpy(bytes.data() + 84 + 12, &huge, sizeof huge);

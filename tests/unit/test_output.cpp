@@ -32,41 +32,15 @@
 #error "SPHCAST_SOURCE_DIR must name the source tree (the project's CMake defines it for tests)"
 #endif
 
+#include "../support/temp_dir.hpp"
+
 namespace fs = std::filesystem;
 using namespace sphcast;
 
 namespace {
 
 // A fresh folder per test, removed with everything in it afterwards.
-class TempDir {
-public:
-    TempDir() {
-        static int counter = 0;
-        path_ = fs::temp_directory_path() /
-                ("sphcast-output-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    fs::path operator/(const std::string& name) const { return path_ / name; }
-    const fs::path& path() const { return path_; }
-
-    std::vector<std::string> names() const {
-        std::vector<std::string> out;
-        for (const auto& e : fs::directory_iterator(path_)) out.push_back(e.path().filename().string());
-        std::sort(out.begin(), out.end());
-        return out;
-    }
-
-private:
-    fs::path path_;
-};
+using test::TempDir;
 
 std::string read_text(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);

@@ -5,20 +5,28 @@
 #include <string>
 
 namespace sphcast {
+namespace {
 
-std::size_t peak_resident_bytes() {
+// The value of a "Name:  N kB" line of /proc/self/status in bytes; 0 where it is missing.
+std::size_t status_bytes(const std::string& name) {
     std::ifstream status("/proc/self/status");
     std::string line;
     while (std::getline(status, line)) {
-        if (line.rfind("VmHWM:", 0) != 0) continue;
-        std::istringstream fields(line.substr(6));
+        if (line.rfind(name, 0) != 0) continue;
+        std::istringstream fields(line.substr(name.size()));
         std::size_t kib = 0;
         std::string unit;
-        // The kernel always reports this line in kB.
+        // The kernel always reports these lines in kB.
         if (fields >> kib >> unit && unit == "kB") return kib * 1024;
         return 0;
     }
     return 0;
 }
+
+}  // namespace
+
+std::size_t peak_resident_bytes() { return status_bytes("VmHWM:"); }
+
+std::size_t resident_bytes() { return status_bytes("VmRSS:"); }
 
 }  // namespace sphcast

@@ -1,10 +1,13 @@
 #pragma once
-// Peak memory of this process, for run summaries and the memory-per-particle budget.
+// Memory of this process, for run summaries, the memory-per-particle budget and the soak test.
 #include <cstddef>
 
 namespace sphcast {
 
 // Peak resident set size (VmHWM in /proc/self/status) in bytes; 0 where unavailable.
 std::size_t peak_resident_bytes();
+
+// Resident set size now (VmRSS) in bytes; 0 where unavailable.
+std::size_t resident_bytes();
 
 }  // namespace sphcast
