@@ -1,6 +1,7 @@
 // Checkpoint and resume: a run stopped and resumed gives bit-identical particles to one that
 // was not; damaged or foreign checkpoints are refused; SIGINT stops a run with a checkpoint;
-// the run guard names what went wrong.
+// the run guard names what went wrong and an unstable run exits 1 keeping its checkpoint; the
+// live progress line on a terminal; a long inlet run keeps memory flat and mass exact (soak).
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -16,11 +17,16 @@
 
 #include "sphcast/case/reader.hpp"
 #include "sphcast/core/error.hpp"
+#include "sphcast/output/csv.hpp"
+#include "sphcast/output/memory.hpp"
+#include "sphcast/run/runner.hpp"
 #include "sphcast/run/checkpoint_file.hpp"
 #include "sphcast/run/run_guard.hpp"
 #include "sphcast/run/simulation.hpp"
 #include "sphcast/setup/box_setup.hpp"
 #include "sphcast/setup/inlet_setup.hpp"
+
+#include "../support/temp_dir.hpp"
 
 namespace {
 
@@ -63,20 +69,7 @@ void run_steps(Simulation<2>& sim, int n) {
     for (int k = 0; k < n; ++k) sim.step(1.0);
 }
 
-class TempDir {
-public:
-    TempDir() : path_(fs::temp_directory_path() / ("sphcast_restart_" + std::to_string(::getpid()) + "_" +
-                                                   std::to_string(counter_++))) {
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() { fs::remove_all(path_); }
-    const fs::path& path() const { return path_; }
-
-private:
-    static inline int counter_ = 0;
-    fs::path path_;
-};
+using test::TempDir;
 
 std::string read_bytes(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -255,6 +248,87 @@ TEST(RestartCli, SigintWritesCheckpointAndExits130) {
     EXPECT_EQ(WEXITSTATUS(status), 130);
     EXPECT_TRUE(fs::exists(out / "checkpoint.bin"));
     EXPECT_TRUE(has_all(read_bytes(err), {"continue with: sphcast resume " + out.string()}));
+}
+
+// The paper's scheme stripped of its stabilisers (no artificial viscosity, MLS or XSPH) at a
+// Courant factor of 1 blows up within a few milliseconds: the run must stop with exit 1, say
+// what, when, where and which setting to change, and keep its outputs and the last
+// checkpoint, from which a resume fails the same way.
+TEST(RunGuardCli, UnstableRunExits1AndKeepsTheLastCheckpoint) {
+    TempDir dir;
+    const fs::path yaml = dir.path() / "channel.yaml", out = dir.path() / "run", err = dir.path() / "stderr.txt";
+    write_bytes(yaml, channel_yaml);
+    const std::string unstable = " --set numerics.time_step.cfl_factor=1 --set numerics.time_step.force_factor=1"
+                                 " --set numerics.artificial_viscosity.enabled=false --set numerics.mls.enabled=false"
+                                 " --set numerics.xsph.epsilon=0";
+    ASSERT_EQ(shell(std::string(SPHCAST_BINARY) + " run " + yaml.string() + unstable +
+                    " --checkpoint-every 0.002 --quiet --out " + out.string() + " 2> " + err.string()), 1);
+    EXPECT_TRUE(has_all(read_bytes(err), {"run failed", "the density deviates", "at t = ", "particle ", " at (",
+                                          "numerics.time_step.cfl_factor", "the last checkpoint are kept"}));
+    for (const char* f : {"case.yaml", "series.csv", "particles.pvd", "checkpoint.bin"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_FALSE(fs::exists(out / "summary.json"));
+    const auto rows = read_csv_numbers(out / "series.csv");
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows.front()[0], 0.0);
+    const std::string checkpoint = read_bytes(out / "checkpoint.bin");
+    EXPECT_EQ(shell(std::string(SPHCAST_BINARY) + " resume " + out.string() + " --quiet 2> " + err.string()), 1);
+    EXPECT_TRUE(has_all(read_bytes(err), {"the density deviates", "at t = "}));
+    EXPECT_TRUE(read_bytes(out / "checkpoint.bin") == checkpoint);  // the failed resume kept it
+}
+
+// On a terminal (a pseudo-terminal from script(1)) the status line is redrawn in place with
+// carriage return and erase-line: simulated time, step rate, particles, and an ETA after a
+// second of wall time. Without a terminal no redraw codes reach the log.
+TEST(ProgressCli, LiveLineOnATerminalPlainLinesOtherwise) {
+    TempDir dir;
+    const fs::path yaml = dir.path() / "channel.yaml", tty = dir.path() / "tty.txt", log = dir.path() / "log.txt";
+    write_bytes(yaml, channel_yaml);
+    const std::string run = std::string(SPHCAST_BINARY) + " run " + yaml.string() + " --set time.end=0.4 --out ";
+    ASSERT_EQ(shell("script -qfec '" + run + (dir.path() / "a").string() + "' /dev/null > " + tty.string()), 0);
+    const std::string screen = read_bytes(tty);
+    std::size_t redraws = 0;
+    for (std::size_t at = screen.find("\r\x1b[K"); at != std::string::npos; at = screen.find("\r\x1b[K", at + 1)) ++redraws;
+    EXPECT_GE(redraws, 3u) << screen;
+    EXPECT_TRUE(has_all(screen, {"t = ", " ms of 400.00 ms", " steps/s, ", " particles", ", ETA 0 min ", "done in"}));
+    ASSERT_EQ(shell(run + (dir.path() / "b").string() + " 2> " + log.string()), 0);
+    const std::string plain = read_bytes(log);
+    EXPECT_EQ(plain.find('\r'), std::string::npos) << plain;
+    EXPECT_EQ(plain.find('\x1b'), std::string::npos) << plain;
+    EXPECT_TRUE(has_all(plain, {"done in"}));
+}
+
+// Soak: the inlet channel run for 2 s (100 transits of the channel, about 57 000 steps, every
+// output file written) reaches a steady state in which the resident memory stays flat and
+// injected = inside + outflow holds exactly at every output.
+TEST(Soak, LongInletRunKeepsMemoryFlatAndMassExact) {
+    TempDir dir;
+    const double end = 2.0;
+    const Case c = channel({"time.end=" + std::to_string(end), "time.output_interval=0.05"});
+    RunOptions o;
+    o.out_dir = dir.path() / "soak";
+    o.progress_seconds = 0.1;
+    std::vector<std::size_t> rss;
+    o.progress = [&](const std::string&) { rss.push_back(resident_bytes()); };
+    const RunReport r = run_case(c, o);
+    EXPECT_NEAR(r.at("end_time"), end, 1e-12);
+    EXPECT_GT(r.at("steps"), 40000);
+    ASSERT_GE(rss.size(), 20u);
+    const std::size_t settled = rss[rss.size() / 4];
+    const std::size_t most = *std::max_element(rss.begin() + rss.size() / 4, rss.end());
+    EXPECT_LT(double(most) - double(settled), 256.0 * 1024) << "grew from " << settled << " to " << most << " bytes";
+    EXPECT_EQ(r.at("injected_mass"), r.at("fluid_mass") + r.at("outflow_mass"));
+    EXPECT_GT(r.at("outflow_mass"), 10 * r.at("fluid_mass"));  // many channel volumes went through
+    std::vector<std::string> header;
+    const auto rows = read_csv_numbers(o.out_dir / "series.csv", &header);
+    const auto col = [&](const std::string& name) { return std::size_t(std::find(header.begin(), header.end(), name) - header.begin()); };
+    const std::size_t balance = col("fluid_mass_balance"), fluid = col("fluid_particles");
+    ASSERT_LT(balance, header.size());
+    ASSERT_EQ(rows.size(), 41u);
+    for (const auto& row : rows) EXPECT_EQ(row[balance], 0.0) << "t = " << row[0];
+    // Steady: the fluid count over the second half stays within 5 % of its mean.
+    double mean = 0;
+    for (std::size_t k = 21; k < rows.size(); ++k) mean += rows[k][fluid] / 20;
+    for (std::size_t k = 21; k < rows.size(); ++k) EXPECT_NEAR(rows[k][fluid], mean, 0.05 * mean) << "t = " << rows[k][0];
 }
 
 }  // namespace
