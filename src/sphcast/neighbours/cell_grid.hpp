@@ -1,7 +1,9 @@
 #pragma once
 // Cell linked-list neighbour search (Sec. 4.2) in its sorted form: particles are
 // counting-sorted by cell every step, so a cell's particles are contiguous and
-// neighbour search is O(N). Periodic axes wrap cells and shift the pair vector.
+// neighbour search is O(N). Within a cell the fluid comes first, so that the wall passes,
+// which need only the fluid around a wall particle, skip the (often far more) walls.
+// Periodic axes wrap cells and shift the pair vector.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -40,44 +42,36 @@ public:
     // included, with x_ij = 0), in a fixed order: results do not depend on the thread count.
     template <typename F>
     void for_each_neighbour(const ParticleSet<D>& p, std::size_t i, F&& f) const {
-        const Vec<D> xi = p.position[i];
-        const std::array<int, D> ci = cell_coords(xi);
-        std::array<int, D> off{};
-        for (int a = 0; a < D; ++a) off[a] = -1;
-        while (true) {
-            visit_cell(p, xi, ci, off, f);
-            int a = 0;
-            while (a < D && ++off[a] > 1) off[a++] = -1;
-            if (a == D) break;
-        }
+        visit_stencil(p, i, false, f);
     }
 
-    // Whether any fluid particle lies within `reach` cells of particle i's cell: false means no
-    // fluid within reach kernel supports, so walls far from the fluid can skip their passes.
-    bool fluid_near(const ParticleSet<D>& p, std::size_t i, int reach = 1) const {
-        const std::array<int, D> ci = cell_coords(p.position[i]);
-        std::array<int, D> off{};
-        for (int a = 0; a < D; ++a) off[a] = -reach;
-        while (true) {
-            std::array<int, D> c{};
-            bool inside = true;
-            for (int a = 0; a < D; ++a) {
-                c[a] = ci[a] + off[a];
-                if (domain_.periodic[a]) c[a] = ((c[a] % n_[a]) + n_[a]) % n_[a];
-                else inside = inside && c[a] >= 0 && c[a] < n_[a];
-            }
-            if (inside && cell_has_fluid_[linear(c)]) return true;
-            int a = 0;
-            while (a < D && ++off[a] > reach) off[a++] = -reach;
-            if (a == D) return false;
-        }
+    // The same for the fluid neighbours only (Kind::fluid), in the same order.
+    template <typename F>
+    void for_each_fluid_neighbour(const ParticleSet<D>& p, std::size_t i, F&& f) const {
+        visit_stencil(p, i, true, f);
     }
 
-    std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
-    std::size_t bytes() const {
-        return cell_start_.capacity() * sizeof(std::uint32_t) +
-               cell_has_fluid_.capacity();
+    // Whether any fluid particle lies in particle i's cell or the next ones: false means no
+    // fluid within a kernel support, so walls far from the fluid can skip their passes.
+    bool fluid_near(const ParticleSet<D>& p, std::size_t i) const {
+        return any_cell_near(p, i, [&](std::size_t c) { return has_fluid(c); });
     }
+
+    // One flag per cell: whether the cell holds a particle i with particle_flag[i] set.
+    std::vector<char> cells_holding(const std::vector<char>& particle_flag) const {
+        std::vector<char> out(cell_count(), 0);
+        for (std::size_t c = 0; c < out.size(); ++c)
+            for (std::uint32_t k = cell_start_[2 * c]; k < cell_start_[2 * c + 2] && !out[c]; ++k) out[c] = particle_flag[k];
+        return out;
+    }
+
+    // Whether a cell next to particle i's cell (or its own) has its cell_flag set.
+    bool flagged_cell_near(const ParticleSet<D>& p, std::size_t i, const std::vector<char>& cell_flag) const {
+        return any_cell_near(p, i, [&](std::size_t c) { return cell_flag[c] != 0; });
+    }
+
+    std::size_t cell_count() const { return cell_start_.empty() ? 0 : (cell_start_.size() - 1) / 2; }
+    std::size_t bytes() const { return cell_start_.capacity() * sizeof(std::uint32_t); }
 
 private:
     void wrap_periodic(ParticleSet<D>& p) const {
@@ -141,23 +135,25 @@ private:
         return idx;
     }
 
-    // Stable counting sort: the new index k holds the old particle order[k]. The permutation
-    // and the sorted copy of each field live only during the sort.
+    // Bucket 2c holds cell c's fluid, bucket 2c + 1 the rest of the cell.
+    std::size_t bucket(const ParticleSet<D>& p, std::size_t i) const {
+        return 2 * linear(cell_coords(p.position[i])) + (is_fluid(p.kind[i]) ? 0 : 1);
+    }
+    bool has_fluid(std::size_t cell) const { return cell_start_[2 * cell + 1] > cell_start_[2 * cell]; }
+
+    // Stable counting sort by bucket: the new index k holds the old particle order[k]. The
+    // permutation and the sorted copy of each field live only during the sort.
     void sort_by_cell(ParticleSet<D>& p) {
-        std::size_t cells = 1;
-        for (int a = 0; a < D; ++a) cells *= std::size_t(n_[a]);
-        cell_start_.assign(cells + 1, 0);
+        std::size_t buckets = 2;
+        for (int a = 0; a < D; ++a) buckets *= std::size_t(n_[a]);
+        cell_start_.assign(buckets + 1, 0);
         const std::size_t n = p.size();
-        for (std::size_t i = 0; i < n; ++i) ++cell_start_[linear(cell_coords(p.position[i])) + 1];
-        for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+        for (std::size_t i = 0; i < n; ++i) ++cell_start_[bucket(p, i) + 1];
+        for (std::size_t b = 0; b < buckets; ++b) cell_start_[b + 1] += cell_start_[b];
         std::vector<std::uint32_t> order(n);
         std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) order[fill[linear(cell_coords(p.position[i]))]++] = std::uint32_t(i);
+        for (std::size_t i = 0; i < n; ++i) order[fill[bucket(p, i)]++] = std::uint32_t(i);
         p.for_each_field([&](auto& field) { permute(field, order); });
-        cell_has_fluid_.assign(cells, 0);
-        for (std::size_t c = 0; c < cells; ++c)
-            for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1] && !cell_has_fluid_[c]; ++k)
-                cell_has_fluid_[c] = is_fluid(p.kind[k]);
     }
 
     template <typename T>
@@ -167,9 +163,43 @@ private:
         field.swap(sorted);
     }
 
+    template <typename Pred>
+    bool any_cell_near(const ParticleSet<D>& p, std::size_t i, Pred&& pred) const {
+        const std::array<int, D> ci = cell_coords(p.position[i]);
+        std::array<int, D> off{};
+        for (int a = 0; a < D; ++a) off[a] = -1;
+        while (true) {
+            std::array<int, D> c{};
+            bool inside = true;
+            for (int a = 0; a < D; ++a) {
+                c[a] = ci[a] + off[a];
+                if (domain_.periodic[a]) c[a] = ((c[a] % n_[a]) + n_[a]) % n_[a];
+                else inside = inside && c[a] >= 0 && c[a] < n_[a];
+            }
+            if (inside && pred(linear(c))) return true;
+            int a = 0;
+            while (a < D && ++off[a] > 1) off[a++] = -1;
+            if (a == D) return false;
+        }
+    }
+
+    template <typename F>
+    void visit_stencil(const ParticleSet<D>& p, std::size_t i, bool fluid_only, F& f) const {
+        const Vec<D> xi = p.position[i];
+        const std::array<int, D> ci = cell_coords(xi);
+        std::array<int, D> off{};
+        for (int a = 0; a < D; ++a) off[a] = -1;
+        while (true) {
+            visit_cell(p, xi, ci, off, fluid_only, f);
+            int a = 0;
+            while (a < D && ++off[a] > 1) off[a++] = -1;
+            if (a == D) break;
+        }
+    }
+
     template <typename F>
     void visit_cell(const ParticleSet<D>& p, const Vec<D>& xi, const std::array<int, D>& ci,
-                    const std::array<int, D>& off, F& f) const {
+                    const std::array<int, D>& off, bool fluid_only, F& f) const {
         std::array<int, D> c{};
         Vec<D> shift{};
         for (int a = 0; a < D; ++a) {
@@ -183,8 +213,8 @@ private:
             }
         }
         const std::size_t cell = linear(c);
-        const std::uint32_t end = cell_start_[cell + 1];
-        for (std::uint32_t j = cell_start_[cell]; j < end; ++j) {
+        const std::uint32_t end = cell_start_[2 * cell + (fluid_only ? 1 : 2)];
+        for (std::uint32_t j = cell_start_[2 * cell]; j < end; ++j) {
             Vec<D> x_ij = xi - p.position[j];
             x_ij += shift;
             const real r2 = norm2(x_ij);
@@ -198,8 +228,7 @@ private:
     Vec<D> origin_{};
     std::array<real, D> cell_size_{};
     std::array<real, D> inv_cell_{};
-    std::vector<std::uint32_t> cell_start_;
-    std::vector<std::uint8_t> cell_has_fluid_;
+    std::vector<std::uint32_t> cell_start_;  // bucket starts (see bucket()), one past the end last
 };
 
 }  // namespace sphcast

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "sphcast/integrate/time_step.hpp"
 #include "sphcast/neighbours/cell_grid.hpp"
@@ -71,15 +72,19 @@ void density_and_strain_rate(ParticleSet<D>& p, const CellGrid<D>& grid, const P
     p.density_rate[i] = drho;
 }
 
+// Walls need a strain rate only where they exert viscous stress on fluid within reach:
+// wall_sees_fluid (from no_slip_wall_velocities, one flag per particle) says which walls have
+// fluid within their support; without it the cells around a wall are asked.
 template <int D>
-void density_and_strain_rates(ParticleSet<D>& p, const CellGrid<D>& grid, const PhysicsModel<D>& m) {
+void density_and_strain_rates(ParticleSet<D>& p, const CellGrid<D>& grid, const PhysicsModel<D>& m,
+                              const std::vector<char>* wall_sees_fluid = nullptr) {
     const std::ptrdiff_t n = std::ptrdiff_t(p.size());
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const Kind k = p.kind[i];
-        // Walls need a strain rate only where they exert viscous stress on fluid within reach.
-        if (is_fluid(k) || (m.shears_with(k) && grid.fluid_near(p, std::size_t(i))))
-            density_and_strain_rate(p, grid, m, std::size_t(i));
+        const bool needed = is_fluid(k) ||
+            (m.shears_with(k) && (is_wall(k) && wall_sees_fluid ? (*wall_sees_fluid)[i] != 0 : grid.fluid_near(p, std::size_t(i))));
+        if (needed) density_and_strain_rate(p, grid, m, std::size_t(i));
     }
 }
 

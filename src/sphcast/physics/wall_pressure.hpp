@@ -20,8 +20,7 @@ template <int D>
 real extrapolated_wall_pressure(const ParticleSet<D>& p, const CellGrid<D>& grid, const CubicSplineKernel<D>& kernel,
                                 const Vec<D>& gravity, std::size_t w) {
     real sum = 0, weight = 0;
-    grid.for_each_neighbour(p, w, [&](std::size_t f, const Vec<D>& x_wf, real r2) {
-        if (!is_fluid(p.kind[f])) return;
+    grid.for_each_fluid_neighbour(p, w, [&](std::size_t f, const Vec<D>& x_wf, real r2) {
         const real wgt = kernel.value(std::sqrt(r2));
         sum += wgt * (p.pressure[f] + p.density[f] * dot(gravity, x_wf));
         weight += wgt;

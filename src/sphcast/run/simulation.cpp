@@ -94,7 +94,7 @@ void Simulation<D>::step(double t_limit) {
     tait_pressures(p_, model_.eos);  // Eq. 8
     if (model_.wall_pressure) wall_pressures(p_, grid_, model_.kernel, model_.eos, model_.gravity);
     if (model_.no_slip) no_slip_wall_velocities(p_, grid_, model_.kernel, real(0.5) * model_.lj.r0, sees_fluid_);
-    density_and_strain_rates(p_, grid_, model_);
+    density_and_strain_rates(p_, grid_, model_, model_.no_slip ? &sees_fluid_ : nullptr);
     const StepLimits limits = accelerations(p_, grid_, model_);
     const double h = model_.kernel.h;
     // Before the first fluid enters, the sound speed still bounds the step (Eq. 14).
