@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <numeric>
+#include <sstream>
 #include <thread>
 
 #include <sys/wait.h>
@@ -248,6 +249,28 @@ TEST(RestartCli, SigintWritesCheckpointAndExits130) {
     EXPECT_EQ(WEXITSTATUS(status), 130);
     EXPECT_TRUE(fs::exists(out / "checkpoint.bin"));
     EXPECT_TRUE(has_all(read_bytes(err), {"continue with: sphcast resume " + out.string()}));
+}
+
+// A validation case stopped and resumed reports the same validation figures as one run
+// straight through: the probe's samples travel in the checkpoint.
+TEST(RestartCli, ResumedValidationRunReportsTheSameFigures) {
+    TempDir dir;
+    const std::string run = std::string(SPHCAST_BINARY) + " run " + SPHCAST_SOURCE_DIR +
+                            "/cases/hydrostatic_2d.yaml --set particles.spacing=0.01 --set time.end=0.2 --quiet --out ";
+    const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
+    ASSERT_EQ(shell(run + whole.string()), 0);
+    ASSERT_EQ(shell(run + parts.string() + " --stop-after-steps 400 2> /dev/null"), 0);  // of 580, in the sampled last quarter
+    ASSERT_EQ(shell(std::string(SPHCAST_BINARY) + " resume " + parts.string() + " --quiet"), 0);
+    auto figures = [](const fs::path& summary) {
+        std::istringstream in(read_bytes(summary));
+        std::string line, out;
+        while (std::getline(in, line))
+            if (line.find("\"hydrostatic_") != std::string::npos || line.find("\"steps\"") != std::string::npos) out += line + "\n";
+        return out;
+    };
+    const std::string expected = figures(whole / "summary.json");
+    EXPECT_TRUE(has_all(expected, {"hydrostatic_bottom_error", "hydrostatic_samples"}));
+    EXPECT_EQ(figures(parts / "summary.json"), expected);
 }
 
 // The paper's scheme stripped of its stabilisers (no artificial viscosity, MLS or XSPH) at a

@@ -96,12 +96,12 @@ public:
         if (cavity_ && c_.fill.enabled) fill_.emplace(c_, *cavity_);
         RunGuard<D> guard(c_, setup.particles);
         Simulation<D> sim(c_, std::move(setup.particles), setup.domain, std::move(setup.inlet));
-        auto probe = make_validation_probe<D>(c_);
+        probe_ = make_validation_probe<D>(c_);
+        ValidationProbe<D>* probe = probe_.get();
         const OutputClock clock(c_);
         const auto t0 = std::chrono::steady_clock::now();
         auto last_note = t0;
         if (resume_) {
-            if (probe) throw InputError("a case with a validation section cannot be resumed; run it again from the start");
             load_checkpoint(sim);
         } else {
             output(sim);
@@ -193,6 +193,8 @@ private:
         for (const SheetShot& shot : sheet_) { save_particles(out, shot.particles); out.text(shot.title); }
         out.pod(std::uint8_t(fill_.has_value()));
         if (fill_) fill_->save(out);
+        out.pod(std::uint8_t(probe_ != nullptr));
+        if (probe_) probe_->save(out);
         write_checkpoint(checkpoint_path(o_.out_dir), c_, out);
         if (o_.verbose) o_.verbose("checkpoint at t = " + std::to_string(sim.time()) + " s: " + checkpoint_path(o_.out_dir).string());
     }
@@ -218,6 +220,9 @@ private:
         const bool had_fill = in.pod<std::uint8_t>() != 0;
         if (had_fill != fill_.has_value()) in.fail("the saved run and this case differ in having a fill monitor");
         if (fill_) fill_->load(in);
+        const bool had_probe = in.pod<std::uint8_t>() != 0;
+        if (had_probe != (probe_ != nullptr)) in.fail("the saved run and this case differ in having a validation probe");
+        if (probe_) probe_->load(in);
         if (!in.at_end()) in.fail("bytes left over after the run's state");
     }
 
@@ -367,6 +372,7 @@ private:
     CsvTable series_;
     std::optional<Cavity<D>> cavity_;
     std::optional<FillMonitor<D>> fill_;
+    std::unique_ptr<ValidationProbe<D>> probe_;  // validation.type, if any
     std::vector<SheetShot> sheet_;
     PvdIndex pvd_;
     std::size_t snapshots_ = 0;

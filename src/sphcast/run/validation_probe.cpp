@@ -57,6 +57,9 @@ public:
         f["hydrostatic_samples"] = double(bottom_.size());
     }
 
+    void save(BinaryWriter& out) const override { out.vec(bottom_); out.vec(slope_); }
+    void load(BinaryReader& in) override { bottom_ = in.vec<double>(); slope_ = in.vec<double>(); }
+
 private:
     static double mean(const std::vector<double>& v) {
         if (v.empty()) throw RunError("hydrostatic validation: no samples in the last quarter of the run");
@@ -112,6 +115,9 @@ public:
         f["dam_break_points"] = m.points;
     }
 
+    void save(BinaryWriter& out) const override { out.vec(front_); }
+    void load(BinaryReader& in) override { front_ = in.vec<FrontSample>(); }
+
 private:
     const Case& c_;
     const WallBoxSpec& tank_;
@@ -147,6 +153,17 @@ public:
             if (at_milestone_[k] >= 0) f["poiseuille_l2_at_" + format_tau(milestones_[k])] = at_milestone_[k];
         f["poiseuille_peak_exact"] = poiseuille_peak(L_, c_.kinematic_viscosity(), c_.gravity[0]);
         f["poiseuille_diffusion_time"] = c_.kinematic_viscosity() * t / (L_ * L_);
+    }
+
+    void save(BinaryWriter& out) const override {
+        out.pod(next_);
+        out.pod(transient_max_);
+        for (double e : at_milestone_) out.pod(e);
+    }
+    void load(BinaryReader& in) override {
+        next_ = in.pod<double>();
+        transient_max_ = in.pod<double>();
+        for (double& e : at_milestone_) e = in.pod<double>();
     }
 
 private:

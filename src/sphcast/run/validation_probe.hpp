@@ -1,12 +1,14 @@
 #pragma once
 // Validation probes: what a case compares itself against while it runs (validation.type).
-// Each samples the particles after every step and reports its figures at the end.
+// Each samples the particles after every step and reports its figures at the end; its samples
+// travel in the checkpoint, so a validation run can be resumed.
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "sphcast/case/case.hpp"
+#include "sphcast/output/binary_stream.hpp"
 #include "sphcast/particles/particle_set.hpp"
 
 namespace sphcast {
@@ -17,6 +19,8 @@ public:
     virtual ~ValidationProbe() = default;
     virtual void sample(double time, const ParticleSet<D>& p) = 0;
     virtual void finish(double time, const ParticleSet<D>& p, std::map<std::string, double>& figures) = 0;
+    virtual void save(BinaryWriter& out) const = 0;
+    virtual void load(BinaryReader& in) = 0;
 };
 
 // nullptr for validation.type: none.
