@@ -1,18 +1,21 @@
 // 3D filling through the paper's inlet on CAD dies: a die the project does not ship, built
 // here with gmsh (a block with a round boss on top, so nothing is tuned to the two paper
-// dies), fed through a rectangular gate at 5 m/s. The injected volume follows velocity x
-// gate area exactly, the mass balance is exact, no particle leaves the cavity, and the
-// occupancy grid's fill fraction follows the injected volume within 10 % until the die is
+// dies), fed through a rectangular gate at 5 m/s, and a coarse run of the paper's first die
+// (cases/die_model1_3d.yaml at a coarser spacing). For each: the injected volume follows
+// velocity x gate area exactly, the mass balance is exact, no particle leaves the cavity,
+// and the occupancy grid's fill fraction follows the injected volume until the die is
 // nearly full: each sample within 10 % once a quarter is full (before that the thin jet's
-// surface cells weigh), and its growth rate, fitted over 10-86 % full, within 15 % of u A / V.
-// At dp = a fifth of the die's thickness the occupancy cells along the free surface make
-// the fill fraction run about 6-8 % ahead of the injected volume late in the fill.
+// surface cells weigh), and its growth rate, fitted over the samples, within a bar of u A / V.
+// At coarse spacings the occupancy cells along the free surface make the fill fraction run
+// some per cent ahead of the injected volume late in the fill.
 #include <gtest/gtest.h>
 #include <gmsh.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "sphcast/case/reader.hpp"
 #include "sphcast/run/simulation.hpp"
@@ -43,10 +46,57 @@ fs::path boss_die_step() {
     return file;
 }
 
+// Runs c, checks the fill fraction at six times up to `last_fraction` of the fill time
+// (each within 10 % once `judged_from` of the volume is injected) and the invariants above;
+// rate_bar bounds the fitted fill rate's relative error.
+void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, double judged_from, double rate_bar) {
+    CaseSetup<3> s = build_case_setup<3>(c);
+    ASSERT_TRUE(s.cavity && s.inlet);
+    const Cavity<3> cavity = *s.cavity;
+    const double volume = cavity.measure, flow = c.inlet.velocity * s.inlet->shape().gate_measure;
+    FillMonitor<3> fill(c, cavity);
+    const Vec<3, double> inward = s.inlet->shape().normal * (0.5 * c.spacing);
+    Simulation<3> sim(c, std::move(s.particles), s.domain, std::move(s.inlet));
+    std::size_t leaked = 0;
+    std::vector<double> times, fills;
+    const double fill_time = volume / flow;
+    for (int k = 1; k <= 6; ++k) {
+        const double t_check = c.start_time + last_fraction * fill_time * k / 6;
+        while (sim.time() < t_check * (1 - 1e-12)) sim.step(t_check);
+        const auto& p = sim.particles();
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (!is_fluid(p.kind[i])) continue;
+            const Vec<3, double> x{{p.position[i][0], p.position[i][1], p.position[i][2]}};
+            leaked += !cavity.inside(x) && !cavity.inside(x + inward);
+        }
+        fill.maybe_sample(sim.time(), p, true);
+        const double expected = flow * sim.time() / volume;
+        std::printf("%s t = %.4f s: fill %.3f, injected %.3f of the volume, %zu particles\n", c.name.c_str(), sim.time(),
+                    fill.fill_fraction(), expected, p.size());
+        if (expected > judged_from) EXPECT_NEAR(fill.fill_fraction() / expected, 1.0, 0.10) << "at t = " << sim.time();
+        times.push_back(sim.time());
+        fills.push_back(fill.fill_fraction());
+    }
+    double mt = 0, mf = 0, stt = 0, stf = 0;
+    for (std::size_t k = 0; k < times.size(); ++k) { mt += times[k] / 6; mf += fills[k] / 6; }
+    for (std::size_t k = 0; k < times.size(); ++k) { stt += (times[k] - mt) * (times[k] - mt); stf += (times[k] - mt) * (fills[k] - mf); }
+    const double rate = stf / stt, expected_rate = flow / volume;
+    std::printf("%s fill rate %.2f /s against u A / V = %.2f /s (%+.1f %%), %zu steps\n", c.name.c_str(), rate, expected_rate,
+                100 * (rate / expected_rate - 1), sim.steps());
+    EXPECT_NEAR(rate / expected_rate, 1.0, rate_bar);
+    const Inlet<3>& in = *sim.inlet();
+    EXPECT_NEAR((in.injected_volume() + in.travel() * in.shape().gate_measure) / (flow * sim.time()), 1.0, 1e-6);
+    double inside = 0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+        if (is_fluid(sim.particles().kind[i])) inside += sim.particles().mass[i];
+    EXPECT_EQ(in.injected_mass(), inside);
+    EXPECT_EQ(leaked, 0u);
+}
+
 TEST(Fill3D, DieBuiltInTheTestFillsAtTheInletFlowRate) {
     const fs::path die = boss_die_step();
-    const double u = 5.0, gate = 0.008 * 0.008;
     const Case c = read_case_text(R"(
+name: boss_die
 dimension: 3
 particles: {spacing: 0.002}
 fluid: {density: 2380, viscosity: 1.3e-3, max_velocity: 6}
@@ -57,45 +107,23 @@ geometry: {file: )" + die.string() + R"(}
 inlet: {shape: rectangle, centre: [0, 0.010, 0.005], normal: [1, 0, 0], width_axis: [0, 1, 0], width: 0.008,
         height: 0.008, velocity: 5}
 )", "boss_die.yaml");
-    CaseSetup<3> s = build_case_setup<3>(c);
-    ASSERT_TRUE(s.cavity && s.inlet);
-    const Cavity<3> cavity = *s.cavity;
-    const double volume = cavity.measure;
-    EXPECT_NEAR(volume, (40 * 20 * 10 + M_PI * 36 * 8) * 1e-9, 0.01 * volume);
-    FillMonitor<3> fill(c, cavity);
-    const Vec<3, double> inward = s.inlet->shape().normal * (0.5 * c.spacing);
-    Simulation<3> sim(c, std::move(s.particles), s.domain, std::move(s.inlet));
-    std::size_t leaked = 0;
-    std::vector<double> times, fills;
-    for (double t_check = 0.004; t_check < 0.0245; t_check += 0.004) {  // 0.024 s: 86 % of the volume
-        while (sim.time() < t_check * (1 - 1e-12)) sim.step(t_check);
-        const auto& p = sim.particles();
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (!is_fluid(p.kind[i])) continue;
-            const Vec<3, double> x{{p.position[i][0], p.position[i][1], p.position[i][2]}};
-            leaked += !cavity.inside(x) && !cavity.inside(x + inward);
-        }
-        fill.maybe_sample(sim.time(), p, true);
-        const double expected = u * gate * sim.time() / volume;
-        std::printf("t = %.3f s: fill %.3f, injected %.3f of the volume\n", sim.time(), fill.fill_fraction(), expected);
-        if (expected > 0.25) EXPECT_NEAR(fill.fill_fraction() / expected, 1.0, 0.10) << "at t = " << sim.time();
-        times.push_back(sim.time());
-        fills.push_back(fill.fill_fraction());
-    }
-    ASSERT_EQ(times.size(), 6u);
-    double mt = 0, mf = 0, stt = 0, stf = 0;
-    for (std::size_t k = 0; k < times.size(); ++k) { mt += times[k] / 6; mf += fills[k] / 6; }
-    for (std::size_t k = 0; k < times.size(); ++k) { stt += (times[k] - mt) * (times[k] - mt); stf += (times[k] - mt) * (fills[k] - mf); }
-    const double rate = stf / stt, expected_rate = u * gate / volume;
-    std::printf("fill rate %.2f /s against u A / V = %.2f /s (%+.1f %%)\n", rate, expected_rate, 100 * (rate / expected_rate - 1));
-    EXPECT_NEAR(rate / expected_rate, 1.0, 0.15);
-    const Inlet<3>& in = *sim.inlet();
-    EXPECT_NEAR((in.injected_volume() + in.travel() * in.shape().gate_measure) / (u * gate * sim.time()), 1.0, 1e-6);
-    double inside = 0;
-    for (std::size_t i = 0; i < sim.particles().size(); ++i)
-        if (is_fluid(sim.particles().kind[i])) inside += sim.particles().mass[i];
-    EXPECT_EQ(in.injected_mass(), inside);
-    EXPECT_EQ(leaked, 0u);
+    const double volume = (40 * 20 * 10 + M_PI * 36 * 8) * 1e-9;
+    EXPECT_NEAR(build_case_setup<3>(c).cavity->measure, volume, 0.01 * volume);
+    expect_fills_at_the_inlet_flow_rate(c, 0.86, 0.25, 0.15);
+}
+
+// The paper's first die at a coarse spacing, 2.5 mm (4 x 4 particles across its 10 mm
+// runner). While the melt is still in the runner and fan gate, sections four cells across,
+// the occupancy grid counts 15 % less than was injected (0.254 at 0.300); from 40 % on it
+// agrees within 3 %. (die_model2 needs c0 = 300 m/s for its 20-30 m/s gate jets: at 3 mm
+// its fill takes about 9 minutes here, too long for the suite.)
+Case paper_die(const std::string& name, double spacing) {
+    return read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/" + name + ".yaml",
+                     {"particles.spacing=" + std::to_string(spacing)});
+}
+
+TEST(Fill3D, PaperDieModel1FillsAtTheInletFlowRate) {
+    expect_fills_at_the_inlet_flow_rate(paper_die("die_model1_3d", 0.0025), 0.9, 0.4, 0.10);
 }
 
 }  // namespace
