@@ -187,10 +187,24 @@ private:
     void visit_stencil(const ParticleSet<D>& p, std::size_t i, bool fluid_only, F& f) const {
         const Vec<D> xi = p.position[i];
         const std::array<int, D> ci = cell_coords(xi);
+        // Squared distances from x_i to its own cell's lower and upper faces: a neighbour cell
+        // whose nearest point is beyond the support holds no neighbour and is skipped (about
+        // a quarter of the 27 cells in 3D when cells are one support wide).
+        std::array<real, D> below{}, above{};
+        for (int a = 0; a < D; ++a) {
+            const real lower = origin_[a] + real(ci[a]) * cell_size_[a];
+            below[a] = std::max(real(0), xi[a] - lower);
+            above[a] = std::max(real(0), lower + cell_size_[a] - xi[a]);
+            below[a] *= below[a];
+            above[a] *= above[a];
+        }
+        const real skip_beyond = support2_ * real(1.0001);  // rounding never drops a neighbour
         std::array<int, D> off{};
         for (int a = 0; a < D; ++a) off[a] = -1;
         while (true) {
-            visit_cell(p, xi, ci, off, fluid_only, f);
+            real gap2 = 0;
+            for (int a = 0; a < D; ++a) gap2 += off[a] < 0 ? below[a] : (off[a] > 0 ? above[a] : real(0));
+            if (gap2 <= skip_beyond) visit_cell(p, xi, ci, off, fluid_only, f);
             int a = 0;
             while (a < D && ++off[a] > 1) off[a++] = -1;
             if (a == D) break;
