@@ -97,7 +97,6 @@ public:
         RunGuard<D> guard(c_, setup.particles);
         Simulation<D> sim(c_, std::move(setup.particles), setup.domain, std::move(setup.inlet));
         probe_ = make_validation_probe<D>(c_);
-        ValidationProbe<D>* probe = probe_.get();
         const OutputClock clock(c_);
         const auto t0 = std::chrono::steady_clock::now();
         auto last_note = t0;
@@ -115,7 +114,7 @@ public:
             ++steps_here;
             guard.check(sim);
             particle_steps_ += sim.particles().size();
-            if (probe) probe->sample(sim.time(), sim.particles());
+            if (probe_) probe_->sample(sim.time(), sim.particles());
             if (fill_) fill_->maybe_sample(sim.time(), sim.particles());
             const bool full = fill_ && c_.fill.stop_fraction > 0 && fill_->fill_fraction() >= c_.fill.stop_fraction;
             if (sim.time() >= next * (1 - 1e-12) || full) {
@@ -153,7 +152,7 @@ public:
         if (sim.inlet()) add_inlet_figures(sim, f);
         if (fill_) fill_->add_figures(f);
         if (cavity_) f["particles_outside_cavity"] = double(particles_outside_cavity(sim));
-        if (probe) probe->finish(sim.time(), p, f);
+        if (probe_) probe_->finish(sim.time(), p, f);
         if (o_.write_files) {
             if (fill_) fill_->write(o_.out_dir, c_.write_png, c_.picture_width);
             write_sheet();
