@@ -151,6 +151,44 @@ TEST(NeighbourGrid, FarOutlierKeepsCellCountBoundedAndResultsExact) {
     EXPECT_LE(grid.cell_count(), 8 * p.size() + 1024);
 }
 
+// The wall passes skip particles whose cell block holds no fluid (fluid_near) or no flagged
+// particle (cells_near of cells_holding): every particle with such a particle within its
+// support must be kept, and far ones must be skipped, on open and periodic axes.
+void expect_cell_flags_cover_the_support(const Domain<3>& domain, unsigned seed) {
+    ParticleSet<3> p = random_particles<3>(1500, domain, seed);
+    std::mt19937 rng(seed);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (std::uniform_int_distribution<int>(0, 19)(rng) != 0) p.kind[i] = Kind::wall;  // 5 % fluid
+    const real support = 0.08f;
+    CellGrid<3> grid;
+    grid.build(p, support, domain);
+    std::vector<char> flagged(p.size(), 0);
+    for (std::size_t i = 0; i < p.size(); i += 37) flagged[i] = 1;
+    const std::vector<char> near_flagged = grid.cells_near(grid.cells_holding(flagged));
+    const auto neighbours = brute_force(p, support, domain);
+    std::vector<std::size_t> index_of(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) index_of[p.id[i]] = i;
+    std::size_t skipped = 0, skipped_flag = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        bool fluid_in_reach = false, flag_in_reach = false;
+        for (const auto& [id, x_ij] : neighbours[p.id[i]]) {
+            fluid_in_reach = fluid_in_reach || is_fluid(p.kind[index_of[id]]);
+            flag_in_reach = flag_in_reach || flagged[index_of[id]];
+        }
+        if (fluid_in_reach) EXPECT_TRUE(grid.fluid_near(p, i)) << "particle " << i;
+        if (flag_in_reach) EXPECT_TRUE(near_flagged[grid.cell_of(p, i)]) << "particle " << i;
+        skipped += !grid.fluid_near(p, i);
+        skipped_flag += !near_flagged[grid.cell_of(p, i)];
+    }
+    EXPECT_GT(skipped, p.size() / 10);
+    EXPECT_GT(skipped_flag, p.size() / 10);
+}
+
+TEST(NeighbourGrid, FluidNearAndCellsNearCoverEverySupport) {
+    expect_cell_flags_cover_the_support(unit_domain<3>({false, false, false}), 11);
+    expect_cell_flags_cover_the_support(unit_domain<3>({true, false, true}), 12);
+}
+
 // Every field gets a value derived from its particle's id; after the sort each particle
 // must still carry its own values.
 real stamp(std::uint32_t id, int field) { return real(id * 16 + field); }

@@ -36,6 +36,9 @@ public:
         wrap_periodic(p);
         layout(p, support);
         sort_by_cell(p);
+        std::vector<char> holds_fluid(cell_count());
+        for (std::size_t c = 0; c < holds_fluid.size(); ++c) holds_fluid[c] = has_fluid(c);
+        fluid_near_cell_ = cells_near(holds_fluid);
     }
 
     // Calls f(j, x_ij, r2) for every particle j within the support of particle i (i itself
@@ -53,9 +56,10 @@ public:
 
     // Whether any fluid particle lies in particle i's cell or the next ones: false means no
     // fluid within a kernel support, so walls far from the fluid can skip their passes.
-    bool fluid_near(const ParticleSet<D>& p, std::size_t i) const {
-        return any_cell_near(p, i, [&](std::size_t c) { return has_fluid(c); });
-    }
+    bool fluid_near(const ParticleSet<D>& p, std::size_t i) const { return fluid_near_cell_[cell_of(p, i)] != 0; }
+
+    // The cell holding particle i.
+    std::size_t cell_of(const ParticleSet<D>& p, std::size_t i) const { return linear(cell_coords(p.position[i])); }
 
     // One flag per cell: whether the cell holds a particle i with particle_flag[i] set.
     std::vector<char> cells_holding(const std::vector<char>& particle_flag) const {
@@ -65,13 +69,17 @@ public:
         return out;
     }
 
-    // Whether a cell next to particle i's cell (or its own) has its cell_flag set.
-    bool flagged_cell_near(const ParticleSet<D>& p, std::size_t i, const std::vector<char>& cell_flag) const {
-        return any_cell_near(p, i, [&](std::size_t c) { return cell_flag[c] != 0; });
+    // One flag per cell: whether the cell or one next to it has its cell_flag set. Computed
+    // once per pass, so that each particle's test is a single look-up.
+    std::vector<char> cells_near(const std::vector<char>& cell_flag) const {
+        std::vector<char> out(cell_count(), 0);
+        for (std::size_t c = 0; c < out.size(); ++c)
+            if (cell_flag[c]) for_each_stencil_cell(coords_of(c), [&](std::size_t b, const std::array<int, D>&, const Vec<D>&) { out[b] = 1; });
+        return out;
     }
 
     std::size_t cell_count() const { return cell_start_.empty() ? 0 : (cell_start_.size() - 1) / 2; }
-    std::size_t bytes() const { return cell_start_.capacity() * sizeof(std::uint32_t); }
+    std::size_t bytes() const { return cell_start_.capacity() * sizeof(std::uint32_t) + fluid_near_cell_.capacity(); }
 
 private:
     void wrap_periodic(ParticleSet<D>& p) const {
@@ -135,6 +143,12 @@ private:
         return idx;
     }
 
+    std::array<int, D> coords_of(std::size_t idx) const {
+        std::array<int, D> c{};
+        for (int a = 0; a < D; ++a) { c[a] = int(idx % std::size_t(n_[a])); idx /= std::size_t(n_[a]); }
+        return c;
+    }
+
     // Bucket 2c holds cell c's fluid, bucket 2c + 1 the rest of the cell.
     std::size_t bucket(const ParticleSet<D>& p, std::size_t i) const {
         return 2 * linear(cell_coords(p.position[i])) + (is_fluid(p.kind[i]) ? 0 : 1);
@@ -163,23 +177,30 @@ private:
         field.swap(sorted);
     }
 
-    template <typename Pred>
-    bool any_cell_near(const ParticleSet<D>& p, std::size_t i, Pred&& pred) const {
-        const std::array<int, D> ci = cell_coords(p.position[i]);
+    // Calls f(cell, offset, shift) for each existing cell of the 3^D block around cell ci, in a
+    // fixed order; on periodic axes the block wraps and `shift` is added to pair vectors.
+    template <typename F>
+    void for_each_stencil_cell(const std::array<int, D>& ci, F&& f) const {
         std::array<int, D> off{};
         for (int a = 0; a < D; ++a) off[a] = -1;
         while (true) {
             std::array<int, D> c{};
+            Vec<D> shift{};
             bool inside = true;
             for (int a = 0; a < D; ++a) {
                 c[a] = ci[a] + off[a];
-                if (domain_.periodic[a]) c[a] = ((c[a] % n_[a]) + n_[a]) % n_[a];
-                else inside = inside && c[a] >= 0 && c[a] < n_[a];
+                if (domain_.periodic[a]) {
+                    const real len = real(domain_.length(a));
+                    if (c[a] < 0) { c[a] += n_[a]; shift[a] = len; }
+                    else if (c[a] >= n_[a]) { c[a] -= n_[a]; shift[a] = -len; }
+                } else {
+                    inside = inside && c[a] >= 0 && c[a] < n_[a];
+                }
             }
-            if (inside && pred(linear(c))) return true;
+            if (inside) f(linear(c), off, shift);
             int a = 0;
             while (a < D && ++off[a] > 1) off[a++] = -1;
-            if (a == D) return false;
+            if (a == D) return;
         }
     }
 
@@ -199,41 +220,18 @@ private:
             above[a] *= above[a];
         }
         const real skip_beyond = support2_ * real(1.0001);  // rounding never drops a neighbour
-        std::array<int, D> off{};
-        for (int a = 0; a < D; ++a) off[a] = -1;
-        while (true) {
+        for_each_stencil_cell(ci, [&](std::size_t cell, const std::array<int, D>& off, const Vec<D>& shift) {
             real gap2 = 0;
             for (int a = 0; a < D; ++a) gap2 += off[a] < 0 ? below[a] : (off[a] > 0 ? above[a] : real(0));
-            if (gap2 <= skip_beyond) visit_cell(p, xi, ci, off, fluid_only, f);
-            int a = 0;
-            while (a < D && ++off[a] > 1) off[a++] = -1;
-            if (a == D) break;
-        }
-    }
-
-    template <typename F>
-    void visit_cell(const ParticleSet<D>& p, const Vec<D>& xi, const std::array<int, D>& ci,
-                    const std::array<int, D>& off, bool fluid_only, F& f) const {
-        std::array<int, D> c{};
-        Vec<D> shift{};
-        for (int a = 0; a < D; ++a) {
-            c[a] = ci[a] + off[a];
-            if (domain_.periodic[a]) {
-                const real len = real(domain_.length(a));
-                if (c[a] < 0) { c[a] += n_[a]; shift[a] = len; }
-                else if (c[a] >= n_[a]) { c[a] -= n_[a]; shift[a] = -len; }
-            } else if (c[a] < 0 || c[a] >= n_[a]) {
-                return;
+            if (gap2 > skip_beyond) return;
+            const std::uint32_t end = cell_start_[2 * cell + (fluid_only ? 1 : 2)];
+            for (std::uint32_t j = cell_start_[2 * cell]; j < end; ++j) {
+                Vec<D> x_ij = xi - p.position[j];
+                x_ij += shift;
+                const real r2 = norm2(x_ij);
+                if (r2 < support2_) f(std::size_t(j), x_ij, r2);
             }
-        }
-        const std::size_t cell = linear(c);
-        const std::uint32_t end = cell_start_[2 * cell + (fluid_only ? 1 : 2)];
-        for (std::uint32_t j = cell_start_[2 * cell]; j < end; ++j) {
-            Vec<D> x_ij = xi - p.position[j];
-            x_ij += shift;
-            const real r2 = norm2(x_ij);
-            if (r2 < support2_) f(std::size_t(j), x_ij, r2);
-        }
+        });
     }
 
     Domain<D> domain_{};
@@ -243,6 +241,7 @@ private:
     std::array<real, D> cell_size_{};
     std::array<real, D> inv_cell_{};
     std::vector<std::uint32_t> cell_start_;  // bucket starts (see bucket()), one past the end last
+    std::vector<char> fluid_near_cell_;      // per cell: fluid in it or a cell next to it
 };
 
 }  // namespace sphcast

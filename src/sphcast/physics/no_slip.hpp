@@ -54,13 +54,13 @@ void no_slip_wall_velocities(ParticleSet<D>& p, const CellGrid<D>& grid, const C
         p.velocity[w] = v;
         sees_fluid[w] = seen;
     }
-    const std::vector<char> cells_seeing = grid.cells_holding(sees_fluid);
+    const std::vector<char> near_seeing = grid.cells_near(grid.cells_holding(sees_fluid));
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const std::size_t w = std::size_t(i);
         if (!is_wall(p.kind[w]) || sees_fluid[w]) continue;
         // Only walls that a fluid-seeing wall can reach matter (for that wall's strain rate).
-        if (!grid.flagged_cell_near(p, w, cells_seeing)) { p.velocity[w] = Vec<D>{}; continue; }
+        if (!near_seeing[grid.cell_of(p, w)]) { p.velocity[w] = Vec<D>{}; continue; }
         // Wall particles k in front of this one carry -(d_k/d_j) v_j; scaling by d_w / d_k
         // (the sign is already in v_k) continues the same straight profile.
         const auto [v, seen] = extrapolate(w, false,
