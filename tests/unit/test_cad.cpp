@@ -3,6 +3,7 @@
 // files made by a real CAD kernel; the two dies in cases/geometry are meshed coarsely.
 #include <gtest/gtest.h>
 #include <gmsh.h>
+#include <omp.h>
 
 #include <chrono>
 #include <cmath>
@@ -135,6 +136,17 @@ TEST(CadRead, CubeStepHasExactVolumeAndArea) {
     EXPECT_NEAR(m.bounds().min[0], 0, 1e-12);
     EXPECT_NEAR(m.bounds().max[2], 0.02, 1e-12);
     EXPECT_LE(m.longest_edge(), 2.5 * mm * 1.5);  // gmsh sizes are targets, not hard bounds
+}
+
+// gmsh sets the process-wide OpenMP thread count; reading a die must leave the caller's.
+TEST(CadRead, ReadingKeepsTheCallersThreadCount) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(3);
+    read_cad(temp_dir() / "cube.step", at(2.5));
+    EXPECT_EQ(omp_get_max_threads(), 3);
+    read_cad(temp_dir() / "cube.stl", at(2.5));
+    EXPECT_EQ(omp_get_max_threads(), 3);
+    omp_set_num_threads(before);
 }
 
 TEST(CadRead, CubeStlBinaryAndAsciiAgreeWithStep) {
