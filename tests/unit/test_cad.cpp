@@ -25,6 +25,7 @@
 #include "sphcast/geometry/mesh_repair.hpp"
 #include "sphcast/geometry/surface_mesh.hpp"
 #include "sphcast/setup/surface_walls.hpp"
+#include "../support/gmsh_model.hpp"
 
 namespace sphcast {
 namespace {
@@ -65,9 +66,7 @@ private:
 
 // Builds a solid (in mm) with gmsh, writes it as STEP and, meshed at `size` mm, as STL.
 void write_solid(const std::function<void()>& build, const std::string& stem, double size, bool binary_stl = true) {
-    gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::model::add(stem);
+    test::GmshModel session(stem);
     build();
     gmsh::model::occ::synchronize();
     {
@@ -78,7 +77,6 @@ void write_solid(const std::function<void()>& build, const std::string& stem, do
     gmsh::model::mesh::generate(2);
     gmsh::option::setNumber("Mesh.Binary", binary_stl ? 1 : 0);
     gmsh::write((temp_dir() / (stem + ".stl")).string());
-    gmsh::finalize();
 }
 
 // 20 mm cube at the origin, cylinder r 10 mm, h 30 mm along z, sphere r 10 mm.

@@ -1,7 +1,7 @@
 // 3D filling through the paper's inlet on CAD dies: a die the project does not ship, built
 // here with gmsh (a block with a round boss on top, so nothing is tuned to the two paper
 // dies), fed through a rectangular gate at 5 m/s, and a coarse run of the paper's first die
-// (cases/die_model1_3d.yaml at a coarser spacing). For each: the injected volume follows
+// (cases/die_model1_3d.yaml and die_model2_3d.yaml at coarser spacings). For each: the injected volume follows
 // velocity x gate area exactly, the mass balance is exact, no particle leaves the cavity,
 // and the occupancy grid's fill fraction follows the injected volume until the die is
 // nearly full: each sample within 10 % once a quarter is full (before that the thin jet's
@@ -21,6 +21,7 @@
 #include "sphcast/run/simulation.hpp"
 #include "sphcast/run/fill_monitor.hpp"
 #include "sphcast/setup/case_setup.hpp"
+#include "../support/gmsh_model.hpp"
 
 namespace {
 
@@ -32,9 +33,7 @@ fs::path boss_die_step() {
     const fs::path dir = fs::temp_directory_path() / "sphcast_fill_3d";
     fs::create_directories(dir);
     const fs::path file = dir / "boss_die.step";
-    gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", 0);
-    gmsh::model::add("boss_die");
+    test::GmshModel session("boss_die");
     const int block = gmsh::model::occ::addBox(0, 0, 0, 40, 20, 10);
     const int boss = gmsh::model::occ::addCylinder(28, 10, 10, 0, 0, 8, 6);
     std::vector<std::pair<int, int>> out;
@@ -42,7 +41,6 @@ fs::path boss_die_step() {
     gmsh::model::occ::fuse({{3, block}}, {{3, boss}}, out, map);
     gmsh::model::occ::synchronize();
     gmsh::write(file.string());
-    gmsh::finalize();
     return file;
 }
 
@@ -112,18 +110,29 @@ inlet: {shape: rectangle, centre: [0, 0.010, 0.005], normal: [1, 0, 0], width_ax
     expect_fills_at_the_inlet_flow_rate(c, 0.86, 0.25, 0.15);
 }
 
-// The paper's first die at a coarse spacing, 2.5 mm (4 x 4 particles across its 10 mm
-// runner). While the melt is still in the runner and fan gate, sections four cells across,
-// the occupancy grid counts 15 % less than was injected (0.254 at 0.300); from 40 % on it
-// agrees within 3 %. (die_model2 needs c0 = 300 m/s for its 20-30 m/s gate jets: at 3 mm
-// its fill takes about 9 minutes here, too long for the suite.)
-Case paper_die(const std::string& name, double spacing) {
-    return read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/" + name + ".yaml",
-                     {"particles.spacing=" + std::to_string(spacing)});
+// The paper's dies at coarse spacings. While the melt is still in a runner a few cells
+// across, the occupancy grid counts less than was injected, so each die's samples are judged
+// from where it has left the runners.
+Case paper_die(const std::string& name, double spacing, std::vector<std::string> sets = {}) {
+    sets.push_back("particles.spacing=" + std::to_string(spacing));
+    return read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/" + name + ".yaml", sets);
 }
 
+// Model 1 at 2.5 mm, 4 x 4 particles across its 10 mm runner: in the runner and fan gate
+// the grid counts 15 % less than was injected (0.254 at 0.300); from 45 % on it agrees
+// within 6 %.
 TEST(Fill3D, PaperDieModel1FillsAtTheInletFlowRate) {
     expect_fills_at_the_inlet_flow_rate(paper_die("die_model1_3d", 0.0025), 0.9, 0.4, 0.10);
+}
+
+// Model 2 at 3 mm (26 401 wall particles, 1 567 fluid when full), its case's c0 = 300 m/s
+// for the 20-30 m/s gate jets, with free-slip walls: the no-slip passes over its 17 walls per
+// fluid particle make the run 5 times longer (8 min here). At 9 m/s the wall shear barely
+// matters: the two runs' fill fractions differ by at most 0.010 at every 5 ms output up to
+// 40 ms (0.907 against 0.897). The grid runs 11 % behind the injected volume while the
+// melt climbs the sprue and crosses the runner (0.40 at 0.45) and 6-7 % behind in the cup.
+TEST(Fill3D, PaperDieModel2FillsAtTheInletFlowRate) {
+    expect_fills_at_the_inlet_flow_rate(paper_die("die_model2_3d", 0.003, {"walls.slip=free-slip"}), 0.9, 0.5, 0.10);
 }
 
 }  // namespace
