@@ -62,11 +62,7 @@ void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, do
         const double t_check = c.start_time + last_fraction * fill_time * k / 6;
         while (sim.time() < t_check * (1 - 1e-12)) sim.step(t_check);
         const auto& p = sim.particles();
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (!is_fluid(p.kind[i])) continue;
-            const Vec<3, double> x{{p.position[i][0], p.position[i][1], p.position[i][2]}};
-            leaked += !cavity.inside(x) && !cavity.inside(x + inward);
-        }
+        leaked += cavity.fluid_outside(p, inward);
         fill.maybe_sample(sim.time(), p, true);
         const double expected = flow * sim.time() / volume;
         std::printf("%s t = %.4f s: fill %.3f, injected %.3f of the volume, %zu particles\n", c.name.c_str(), sim.time(),

@@ -28,13 +28,10 @@ TEST(SChannel, FrontReachesTheLowerCurveOnTimeAndNothingLeaks) {
     while (sim.time() < 0.025) {
         sim.step(0.025);
         const auto& p = sim.particles();
+        leaked += cavity.fluid_outside(p, inward);
         double front = -1;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (!is_fluid(p.kind[i])) continue;
-            const Vec<2, double> x{{p.position[i][0], p.position[i][1]}};
-            if (!cavity.inside(x) && !cavity.inside(x + inward)) ++leaked;  // the shift forgives rows on the gate line
-            if (x[1] < 0.030) front = std::max(front, x[0]);  // the lower channel only
-        }
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (is_fluid(p.kind[i]) && double(p.position[i][1]) < 0.030) front = std::max(front, double(p.position[i][0]));  // the lower channel only
         if (arrival < 0 && front >= 0.140) arrival = sim.time();
     }
     const double expected = 0.160 / 8.7;

@@ -26,22 +26,20 @@ void no_slip_wall_velocities(ParticleSet<D>& p, const CellGrid<D>& grid, const C
                              real min_distance, std::vector<char>& sees_fluid) {
     const std::ptrdiff_t n = std::ptrdiff_t(p.size());
     sees_fluid.assign(p.size(), 0);
-    // Extrapolates from the neighbours `use` accepts, at distance `front(j)` in front of the
-    // surface; `fluid_only` visits the fluid neighbours alone.
-    auto extrapolate = [&](std::size_t w, bool fluid_only, auto&& use, auto&& front) {
+    // Extrapolates from the neighbours that visit(w, add) passes to add, at distance front(j)
+    // in front of the surface.
+    auto extrapolate = [&](std::size_t w, auto&& visit, auto&& front) {
         const real d_w = p.wall_depth[w];
         Vec<D> sum{};
         real weight = 0;
-        auto add = [&](std::size_t j, const Vec<D>& x_wj, real r2) {
-            if (!use(j)) return;
+        visit(w, [&](std::size_t j, const Vec<D>& x_wj, real r2) {
             const real wgt = kernel.value(std::sqrt(r2));
             sum -= p.velocity[j] * (wgt * d_w / front(j, x_wj));
             weight += wgt;
-        };
-        if (fluid_only) grid.for_each_fluid_neighbour(p, w, add);
-        else grid.for_each_neighbour(p, w, add);
+        });
         return std::pair{weight > 0 ? sum * (1 / weight) : Vec<D>{}, weight > 0};
     };
+    auto fluid_neighbours = [&](std::size_t w, auto&& add) { grid.for_each_fluid_neighbour(p, w, add); };
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const std::size_t w = std::size_t(i);
@@ -49,7 +47,7 @@ void no_slip_wall_velocities(ParticleSet<D>& p, const CellGrid<D>& grid, const C
         if (p.wall_depth[w] <= 0) { p.velocity[w] = Vec<D>{}; sees_fluid[w] = 1; continue; }  // on the surface
         if (!grid.fluid_near(p, w)) { p.velocity[w] = Vec<D>{}; continue; }
         const Vec<D> nw = p.wall_normal[w];
-        const auto [v, seen] = extrapolate(w, true, [](std::size_t) { return true; },
+        const auto [v, seen] = extrapolate(w, fluid_neighbours,
             [&](std::size_t, const Vec<D>& x_wj) { return std::max(min_distance, -dot(x_wj, nw) - p.wall_depth[w]); });
         p.velocity[w] = v;
         sees_fluid[w] = seen;
@@ -63,9 +61,12 @@ void no_slip_wall_velocities(ParticleSet<D>& p, const CellGrid<D>& grid, const C
         if (!near_seeing[grid.cell_of(p, w)]) { p.velocity[w] = Vec<D>{}; continue; }
         // Wall particles k in front of this one carry -(d_k/d_j) v_j; scaling by d_w / d_k
         // (the sign is already in v_k) continues the same straight profile.
-        const auto [v, seen] = extrapolate(w, false,
-            [&](std::size_t k) { return is_wall(p.kind[k]) && sees_fluid[k] && p.wall_depth[k] > 0; },
-            [&](std::size_t k, const Vec<D>&) { return -p.wall_depth[k]; });
+        auto seeing_walls = [&](std::size_t, auto&& add) {
+            grid.for_each_neighbour(p, w, [&](std::size_t k, const Vec<D>& x_wk, real r2) {
+                if (is_wall(p.kind[k]) && sees_fluid[k] && p.wall_depth[k] > 0) add(k, x_wk, r2);
+            });
+        };
+        const auto [v, seen] = extrapolate(w, seeing_walls, [&](std::size_t k, const Vec<D>&) { return -p.wall_depth[k]; });
         p.velocity[w] = seen ? v : Vec<D>{};
     }
 }

@@ -240,20 +240,10 @@ private:
         return cols;
     }
 
-    // Fluid outside the die: leaked through a wall. Rows on the gate line itself are forgiven
-    // by testing half a spacing further in too.
     std::size_t particles_outside_cavity(const Simulation<D>& sim) const {
-        const auto& p = sim.particles();
         Vec<D, double> inward{};
         if (sim.inlet()) inward = sim.inlet()->shape().normal * (0.5 * c_.spacing);
-        std::size_t n = 0;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (!is_fluid(p.kind[i])) continue;
-            Vec<D, double> x;
-            for (int a = 0; a < D; ++a) x[a] = p.position[i][a];
-            n += !cavity_->inside(x) && !cavity_->inside(x + inward);
-        }
-        return n;
+        return cavity_->fluid_outside(sim.particles(), inward);
     }
 
     // Simulated time, fill, step rate, particles and an ETA: from the fill rate when the run

@@ -8,6 +8,7 @@
 #include "sphcast/case/case.hpp"
 #include "sphcast/geometry/outline.hpp"
 #include "sphcast/inlet/inlet.hpp"
+#include "sphcast/particles/particle_set.hpp"
 #include "sphcast/setup/box_setup.hpp"
 
 namespace sphcast {
@@ -18,6 +19,19 @@ struct Cavity {
     Vec<D, double> min{}, max{};
     std::vector<std::vector<Vec<D, double>>> outlines;  // wall polylines, for pictures
     double measure = 0;                                  // area (2D) or volume (3D)
+
+    // Fluid particles outside the cavity: leaked through a wall. Testing `inward` (half a
+    // spacing along the inlet normal) further in too forgives the rows on the gate line.
+    std::size_t fluid_outside(const ParticleSet<D>& p, const Vec<D, double>& inward) const {
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (!is_fluid(p.kind[i])) continue;
+            Vec<D, double> x;
+            for (int a = 0; a < D; ++a) x[a] = p.position[i][a];
+            n += !inside(x) && !inside(x + inward);
+        }
+        return n;
+    }
 };
 
 template <int D>
