@@ -5,7 +5,6 @@
 #include <gmsh.h>
 #include <omp.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +23,7 @@
 #include "sphcast/geometry/inlet_patch.hpp"
 #include "sphcast/geometry/mesh_repair.hpp"
 #include "sphcast/geometry/surface_mesh.hpp"
+#include "sphcast/geometry/triangle.hpp"
 #include "sphcast/setup/surface_walls.hpp"
 #include "../support/gmsh_model.hpp"
 
@@ -326,23 +326,28 @@ TEST(SurfaceMesh, OrientationMakesShellsOutwardAndVoidsInward) {
     EXPECT_TRUE(m.inside({{2 * mm, 7.5 * mm, 7.5 * mm}}));
 }
 
-TEST(SurfaceMesh, QueriesAreFast) {
+// The indexed queries on a real die (its speed is in `make bench`) against brute force over
+// all 4 494 triangles: the same nearest distance, and inside wherever the winding number
+// says so away from the surface.
+TEST(SurfaceMesh, IndexedQueriesMatchBruteForceOnTheDie) {
     const SurfaceMesh m = read_cad(die("die_model2.stl"), at(0));
     const Box3 b = m.bounds();
     std::mt19937 rng(5);
-    const auto t0 = std::chrono::steady_clock::now();
-    int in = 0;
-    for (int n = 0; n < 200000; ++n) {
+    int inside = 0;
+    for (int n = 0; n < 1500; ++n) {
         Vec3d x;
         for (int a = 0; a < 3; ++a) x[a] = std::uniform_real_distribution<double>(b.min[a], b.max[a])(rng);
-        in += m.inside(x);
-        if (n % 4 == 0) in += m.nearest(x).distance < 1e-3;
+        double nearest = 1e300;
+        for (std::uint32_t t = 0; t < m.triangles.size(); ++t)
+            nearest = std::min(nearest, norm(x - closest_on_triangle(x, m.corner(t, 0), m.corner(t, 1), m.corner(t, 2)).point));
+        ASSERT_NEAR(m.nearest(x).distance, nearest, 1e-12) << "query " << n;
+        if (nearest < 1e-6) continue;
+        const bool in = m.inside(x);
+        ASSERT_EQ(in, m.winding_number(x) > 0.5) << "query " << n;
+        inside += in;
     }
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_GT(in, 0);
-    // Brute force over the 4494 triangles would take tens of seconds; the bound leaves room for a busy machine.
-    EXPECT_LT(s, 6.0) << "200k inside + 50k nearest queries took " << s << " s";
-    std::printf("[ timing   ] die_model2.stl: 200000 inside + 50000 nearest in %.3f s\n", s);
+    EXPECT_GT(inside, 20);  // the die fills a fraction of its box: both answers are exercised
+    EXPECT_LT(inside, 1480);
 }
 
 // Nearest other point of the same layer, brute force.

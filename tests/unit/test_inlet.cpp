@@ -80,8 +80,9 @@ TEST(Inlet, SpawnsOneRowPerRowSpacingAtTheGate) {
             EXPECT_FLOAT_EQ(p.velocity_half[i][0], real(u));
         }
     // The control row has travelled 0.98 dp from its home one spacing upstream.
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.kind[i] == Kind::inlet_control) EXPECT_NEAR(p.position[i][0], -0.02 * dp, 1e-7);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] == Kind::inlet_control) { EXPECT_NEAR(p.position[i][0], -0.02 * dp, 1e-7); }
+    }
 }
 
 // A straight channel, walls on y = 0 and y = 0.01 (fluid one spacing from each), fed through

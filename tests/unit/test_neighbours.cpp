@@ -175,8 +175,8 @@ void expect_cell_flags_cover_the_support(const Domain<3>& domain, unsigned seed)
             fluid_in_reach = fluid_in_reach || is_fluid(p.kind[index_of[id]]);
             flag_in_reach = flag_in_reach || flagged[index_of[id]];
         }
-        if (fluid_in_reach) EXPECT_TRUE(grid.fluid_near(p, i)) << "particle " << i;
-        if (flag_in_reach) EXPECT_TRUE(near_flagged[grid.cell_of(p, i)]) << "particle " << i;
+        EXPECT_TRUE(!fluid_in_reach || grid.fluid_near(p, i)) << "particle " << i;
+        EXPECT_TRUE(!flag_in_reach || near_flagged[grid.cell_of(p, i)]) << "particle " << i;
         skipped += !grid.fluid_near(p, i);
         skipped_flag += !near_flagged[grid.cell_of(p, i)];
     }

@@ -67,7 +67,9 @@ void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, do
         const double expected = flow * sim.time() / volume;
         std::printf("%s t = %.4f s: fill %.3f, injected %.3f of the volume, %zu particles\n", c.name.c_str(), sim.time(),
                     fill.fill_fraction(), expected, p.size());
-        if (expected > judged_from) EXPECT_NEAR(fill.fill_fraction() / expected, 1.0, 0.10) << "at t = " << sim.time();
+        if (expected > judged_from) {
+            EXPECT_NEAR(fill.fill_fraction() / expected, 1.0, 0.10) << "at t = " << sim.time();
+        }
         times.push_back(sim.time());
         fills.push_back(fill.fill_fraction());
     }
