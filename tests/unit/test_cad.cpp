@@ -20,12 +20,12 @@
 
 #include "sphcast/core/error.hpp"
 #include "sphcast/geometry/cad.hpp"
+#include "sphcast/geometry/gmsh_session.hpp"
 #include "sphcast/geometry/inlet_patch.hpp"
 #include "sphcast/geometry/mesh_repair.hpp"
 #include "sphcast/geometry/surface_mesh.hpp"
 #include "sphcast/geometry/triangle.hpp"
 #include "sphcast/setup/surface_walls.hpp"
-#include "../support/gmsh_model.hpp"
 
 namespace sphcast {
 namespace {
@@ -66,7 +66,8 @@ private:
 
 // Builds a solid (in mm) with gmsh, writes it as STEP and, meshed at `size` mm, as STL.
 void write_solid(const std::function<void()>& build, const std::string& stem, double size, bool binary_stl = true) {
-    test::GmshModel session(stem);
+    GmshSession session;
+    gmsh::model::add(stem);
     build();
     gmsh::model::occ::synchronize();
     {

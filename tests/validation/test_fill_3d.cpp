@@ -18,10 +18,10 @@
 #include <vector>
 
 #include "sphcast/case/reader.hpp"
+#include "sphcast/geometry/gmsh_session.hpp"
 #include "sphcast/run/simulation.hpp"
 #include "sphcast/run/fill_monitor.hpp"
 #include "sphcast/setup/case_setup.hpp"
-#include "../support/gmsh_model.hpp"
 
 namespace {
 
@@ -33,7 +33,8 @@ fs::path boss_die_step() {
     const fs::path dir = fs::temp_directory_path() / "sphcast_fill_3d";
     fs::create_directories(dir);
     const fs::path file = dir / "boss_die.step";
-    test::GmshModel session("boss_die");
+    GmshSession session;
+    gmsh::model::add("boss_die");
     const int block = gmsh::model::occ::addBox(0, 0, 0, 40, 20, 10);
     const int boss = gmsh::model::occ::addCylinder(28, 10, 10, 0, 0, 8, 6);
     std::vector<std::pair<int, int>> out;

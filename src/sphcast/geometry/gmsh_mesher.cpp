@@ -1,37 +1,16 @@
 #include "sphcast/geometry/gmsh_mesher.hpp"
 
 #include <gmsh.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <string>
 #include <vector>
 
 #include "sphcast/core/error.hpp"
+#include "sphcast/geometry/gmsh_session.hpp"
 
 namespace sphcast {
 namespace {
-
-// gmsh keeps one global model: the session lives exactly as long as one read, quiet and
-// single-threaded (the machine is shared), and is finalised on every path out. gmsh sets
-// the process-wide OpenMP thread count, so the caller's is restored afterwards.
-class GmshSession {
-public:
-    GmshSession() : threads_(omp_get_max_threads()) {
-        gmsh::initialize(0, nullptr, false);
-        gmsh::option::setNumber("General.Terminal", 0);
-        gmsh::option::setNumber("General.NumThreads", 1);
-    }
-    ~GmshSession() {
-        gmsh::finalize();
-        omp_set_num_threads(threads_);
-    }
-    GmshSession(const GmshSession&) = delete;
-    GmshSession& operator=(const GmshSession&) = delete;
-
-private:
-    int threads_;
-};
 
 void import_and_mesh(const std::filesystem::path& file, double mesh_size) {
     gmsh::model::add("die");
