@@ -33,6 +33,11 @@ struct Vec {
     static constexpr Vec unit(int axis) { Vec v{}; v.c[axis] = T(1); return v; }
 };
 
+// Double-precision vectors for geometry and pictures: CAD coordinates and meshes need more
+// digits than the single-precision particle fields.
+using Vec2d = Vec<2, double>;
+using Vec3d = Vec<3, double>;
+
 template <int D, typename T>
 constexpr T dot(const Vec<D, T>& a, const Vec<D, T>& b) {
     T s = 0;

@@ -9,8 +9,6 @@
 
 namespace sphcast {
 
-using Vec2d = Vec<2, double>;
-
 inline double cross(const Vec2d& a, const Vec2d& b) { return a[0] * b[1] - a[1] * b[0]; }
 // Left perpendicular: for a boundary traversed with the cavity on the left, it points inwards.
 inline Vec2d left_normal(const Vec2d& d) { return Vec2d{{-d[1], d[0]}}; }

@@ -1,13 +1,10 @@
 #pragma once
-// Double-precision 3D vector helpers for geometry: meshes and CAD coordinates need more
-// digits than the single-precision particle fields.
+// Helpers for the double-precision 3D vectors (Vec3d) of the geometry code.
 #include <cmath>
 
 #include "sphcast/core/vec.hpp"
 
 namespace sphcast {
-
-using Vec3d = Vec<3, double>;
 
 inline Vec3d cross(const Vec3d& a, const Vec3d& b) {
     return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};

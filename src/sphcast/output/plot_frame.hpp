@@ -11,7 +11,6 @@
 
 namespace sphcast {
 
-using Vec2d = Vec<2, double>;
 using Polyline = std::vector<Vec2d>;
 
 struct PlotDisc {

@@ -7,8 +7,6 @@
 
 namespace sphcast {
 
-using Vec3d = Vec<3, double>;
-
 struct OrthoView {
     Vec3d direction{{0, 0, -1}};  // from the viewer into the scene (any length but zero)
     Vec3d up{{0, 1, 0}};          // becomes the picture's vertical; not parallel to direction
