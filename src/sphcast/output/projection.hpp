@@ -1,6 +1,7 @@
 #pragma once
 // Orthographic views of 3D content for the 2D picture writers: screen coordinates plus a
 // depth for the painter's algorithm, and simple shading so the discs read as a volume.
+#include <array>
 #include <vector>
 
 #include "sphcast/output/plot_frame.hpp"
@@ -11,6 +12,13 @@ struct OrthoView {
     Vec3d direction{{0, 0, -1}};  // from the viewer into the scene (any length but zero)
     Vec3d up{{0, 1, 0}};          // becomes the picture's vertical; not parallel to direction
 };
+
+// The view of a case's output.view_direction and output.view_up.
+inline OrthoView ortho_view(const std::array<double, 3>& direction, const std::array<double, 3>& up) {
+    OrthoView v;
+    for (int a = 0; a < 3; ++a) { v.direction[a] = direction[a]; v.up[a] = up[a]; }
+    return v;
+}
 
 struct ScreenPoint {
     double x = 0, y = 0;  // world units along the picture's right and up axes

@@ -49,8 +49,7 @@ void FillMonitor<D>::write(const std::filesystem::path& dir, bool pictures, int 
                 centres.push_back(grid_.centre(k));
                 times.push_back(1e3 * grid_.fill_time(k));
             }
-        OrthoView view;
-        for (int a = 0; a < 3; ++a) { view.direction[a] = c_.view_direction[a]; view.up[a] = c_.view_up[a]; }
+        const OrthoView view = ortho_view(c_.view_direction, c_.view_up);
         PlotFrame f = projected_frame(view, centres, times);
         f.outlines = project_polylines(view, cavity_.outlines);
         f.disc_radius = 0.5 * grid_.layout().size;

@@ -225,11 +225,7 @@ private:
         if (!in.at_end()) in.fail("bytes left over after the run's state");
     }
 
-    OrthoView view() const {
-        OrthoView v;
-        for (int a = 0; a < 3; ++a) { v.direction[a] = c_.view_direction[a]; v.up[a] = c_.view_up[a]; }
-        return v;
-    }
+    OrthoView view() const { return ortho_view(c_.view_direction, c_.view_up); }
 
     static std::vector<std::string> series_columns(const Case& c) {
         std::vector<std::string> cols{"time", "dt", "step", "particles", "fluid_particles", "total_mass",
