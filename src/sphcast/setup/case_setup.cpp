@@ -47,17 +47,24 @@ InletShape<2> gate_of(const Case& c, const Outline2D* outline) {
     return segment_inlet(outline->inlet->centre, outline->inlet->normal, outline->inlet->width, c.spacing);
 }
 
-// Walls of a 2D drawing: the outline's rows sit half a spacing further out than the paper's
-// "on the wall", so that the fluid particles' own volumes (dp wide, centred half a spacing
-// in from the drawn wall) tile the drawn cavity exactly: its area and the gate width are
-// the drawing's. Their no-slip depth is measured from the drawn wall.
+// A wall particle placed from the drawn surface (x on it or behind it, inward normal n, depth
+// behind it) sits half a spacing further out than the paper's "on the wall", so that the
+// fluid particles' own volumes (dp wide, centred half a spacing in from the drawn wall) tile
+// the drawn cavity exactly: its area or volume and the gate are the drawing's. Its no-slip
+// depth is measured from the drawn wall.
+template <int D>
+void add_wall_behind_the_drawing(ParticleSet<D>& p, const Case& c, const Vec<D, double>& x, const Vec<D, double>& n,
+                                 double depth, real mass) {
+    const Vec<D, double> shifted = x - n * (0.5 * c.spacing);
+    Vec<D> xs, ns;
+    for (int a = 0; a < D; ++a) { xs[a] = real(shifted[a]); ns[a] = real(n[a]); }
+    p.add(Kind::wall, xs, Vec<D>{}, mass, real(c.density), ns, real(depth + 0.5 * c.spacing));
+}
+
 void add_outline_walls(ParticleSet<2>& p, const Case& c, const Outline2D& outline, double duct_length) {
     const real mass = real(c.density * c.spacing * c.spacing);
-    for (const WallParticle2& w : place_outline_walls(outline, c.spacing, wall_layer_count(c), duct_length)) {
-        const Vec2d x = w.position - w.normal * (0.5 * c.spacing);
-        p.add(Kind::wall, Vec<2>{{real(x[0]), real(x[1])}}, Vec<2>{}, mass, real(c.density),
-              Vec<2>{{real(w.normal[0]), real(w.normal[1])}}, real(w.depth + 0.5 * c.spacing));
-    }
+    for (const WallParticle2& w : place_outline_walls(outline, c.spacing, wall_layer_count(c), duct_length))
+        add_wall_behind_the_drawing<2>(p, c, w.position, w.normal, w.depth, mass);
 }
 
 template <int D>
@@ -110,15 +117,10 @@ Cavity<3> cavity_of(std::shared_ptr<const SurfaceMesh> mesh) {
     return cav;
 }
 
-// Walls of a CAD die, half a spacing outside the surface as in 2D (add_outline_walls).
 void add_surface_walls(ParticleSet<3>& p, const Case& c, const WallPoints& w) {
     const real mass = real(c.density * c.spacing * c.spacing * c.spacing);
     const std::size_t first = p.size();
-    for (std::size_t i = 0; i < w.size(); ++i) {
-        const Vec3d x = w.position[i] - w.normal[i] * (0.5 * c.spacing);
-        p.add(Kind::wall, Vec<3>{{real(x[0]), real(x[1]), real(x[2])}}, Vec<3>{}, mass, real(c.density),
-              Vec<3>{{real(w.normal[i][0]), real(w.normal[i][1]), real(w.normal[i][2])}}, real(w.depth[i] + 0.5 * c.spacing));
-    }
+    for (std::size_t i = 0; i < w.size(); ++i) add_wall_behind_the_drawing<3>(p, c, w.position[i], w.normal[i], w.depth[i], mass);
     equalise_wall_masses(p, first, p.size(), c.spacing, c.density, CubicSplineKernel<3>(real(c.h())), wall_layer_count(c));
 }
 
