@@ -1,11 +1,12 @@
 // 3D filling through the paper's inlet on CAD dies: a die the project does not ship, built
 // here with gmsh (a block with a round boss on top, so nothing is tuned to the two paper
-// dies), fed through a rectangular gate at 5 m/s, and a coarse run of the paper's first die
-// (cases/die_model1_3d.yaml and die_model2_3d.yaml at coarser spacings). For each: the injected volume follows
+// dies), fed through a rectangular gate at 5 m/s, and coarse runs of the paper's two dies
+// (cases/die_model1_3d.yaml, die_model2_3d.yaml). For each: the injected volume follows
 // velocity x gate area exactly, the mass balance is exact, no particle leaves the cavity,
 // and the occupancy grid's fill fraction follows the injected volume until the die is
-// nearly full: each sample within 10 % once a quarter is full (before that the thin jet's
-// surface cells weigh), and its growth rate, fitted over the samples, within a bar of u A / V.
+// nearly full: each sample within 10 % once the melt has left the thin jet or runners (a
+// quarter to a half of the volume, per die), and its growth rate, fitted over the samples,
+// within a bar of u A / V.
 // At coarse spacings the occupancy cells along the free surface make the fill fraction run
 // some per cent ahead of the injected volume late in the fill.
 #include <gtest/gtest.h>
@@ -54,7 +55,6 @@ void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, do
     const Cavity<3> cavity = *s.cavity;
     const double volume = cavity.measure, flow = c.inlet.velocity * s.inlet->shape().gate_measure;
     FillMonitor<3> fill(c, cavity);
-    const Vec<3, double> inward = s.inlet->shape().normal * (0.5 * c.spacing);
     Simulation<3> sim(c, std::move(s.particles), s.domain, std::move(s.inlet));
     std::size_t leaked = 0;
     std::vector<double> times, fills;
@@ -63,7 +63,7 @@ void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, do
         const double t_check = c.start_time + last_fraction * fill_time * k / 6;
         while (sim.time() < t_check * (1 - 1e-12)) sim.step(t_check);
         const auto& p = sim.particles();
-        leaked += cavity.fluid_outside(p, inward);
+        leaked += cavity.fluid_outside(p);
         fill.maybe_sample(sim.time(), p, true);
         const double expected = flow * sim.time() / volume;
         std::printf("%s t = %.4f s: fill %.3f, injected %.3f of the volume, %zu particles\n", c.name.c_str(), sim.time(),

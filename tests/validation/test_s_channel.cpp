@@ -21,14 +21,13 @@ TEST(SChannel, FrontReachesTheLowerCurveOnTimeAndNothingLeaks) {
     CaseSetup<2> s = build_case_setup<2>(c);
     ASSERT_TRUE(s.cavity && s.inlet);
     const Cavity<2> cavity = *s.cavity;
-    const Vec<2, double> inward = s.inlet->shape().normal * (0.5 * c.spacing);
     Simulation<2> sim(c, std::move(s.particles), s.domain, std::move(s.inlet));
     double arrival = -1;
     std::size_t leaked = 0;
     while (sim.time() < 0.025) {
         sim.step(0.025);
         const auto& p = sim.particles();
-        leaked += cavity.fluid_outside(p, inward);
+        leaked += cavity.fluid_outside(p);
         double front = -1;
         for (std::size_t i = 0; i < p.size(); ++i)
             if (is_fluid(p.kind[i]) && double(p.position[i][1]) < 0.030) front = std::max(front, double(p.position[i][0]));  // the lower channel only

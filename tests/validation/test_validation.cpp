@@ -39,8 +39,8 @@ TEST(Validation, HydrostaticTank3D) {
     EXPECT_LT(r.at("max_density_deviation"), 0.01);
 }
 
-// Dam break 2D at a/dp = 40 against Martin & Moyce: front speed over 1.4 <= T <= 3 within 3 %,
-// RMS after the best shift in [0, 0.4] within 4 %, raw RMS within 15 %.
+// Dam-break front against Martin & Moyce: front speed over 1.4 <= T <= 3 within 3 %, RMS
+// after the best shift in [0, 0.4] within 4 %, raw RMS within 15 %, no leaks.
 void expect_front_matches_martin_moyce(const RunReport& r, double density_bar) {
     EXPECT_NEAR(r.at("dam_break_speed_exp"), 1.298, 0.002);
     EXPECT_LT(std::abs(r.at("dam_break_speed_error")), 0.03);
@@ -51,6 +51,7 @@ void expect_front_matches_martin_moyce(const RunReport& r, double density_bar) {
     EXPECT_LT(r.at("max_density_deviation"), density_bar);
 }
 
+// Dam break 2D at a/dp = 40.
 TEST(Validation, DamBreak2DFront) {
     expect_front_matches_martin_moyce(run_shipped_case("dam_break_2d"), 0.01);  // Eq. 8: B chosen for <= 1 %
 }

@@ -40,6 +40,11 @@ void no_slip_wall_velocities(ParticleSet<D>& p, const CellGrid<D>& grid, const C
         return std::pair{weight > 0 ? sum * (1 / weight) : Vec<D>{}, weight > 0};
     };
     auto fluid_neighbours = [&](std::size_t w, auto&& add) { grid.for_each_fluid_neighbour(p, w, add); };
+    auto seeing_walls = [&](std::size_t w, auto&& add) {
+        grid.for_each_neighbour(p, w, [&](std::size_t k, const Vec<D>& x_wk, real r2) {
+            if (is_wall(p.kind[k]) && sees_fluid[k] && p.wall_depth[k] > 0) add(k, x_wk, r2);
+        });
+    };
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const std::size_t w = std::size_t(i);
@@ -61,11 +66,6 @@ void no_slip_wall_velocities(ParticleSet<D>& p, const CellGrid<D>& grid, const C
         if (!near_seeing[grid.cell_of(p, w)]) { p.velocity[w] = Vec<D>{}; continue; }
         // Wall particles k in front of this one carry -(d_k/d_j) v_j; scaling by d_w / d_k
         // (the sign is already in v_k) continues the same straight profile.
-        auto seeing_walls = [&](std::size_t, auto&& add) {
-            grid.for_each_neighbour(p, w, [&](std::size_t k, const Vec<D>& x_wk, real r2) {
-                if (is_wall(p.kind[k]) && sees_fluid[k] && p.wall_depth[k] > 0) add(k, x_wk, r2);
-            });
-        };
         const auto [v, seen] = extrapolate(w, seeing_walls, [&](std::size_t k, const Vec<D>&) { return -p.wall_depth[k]; });
         p.velocity[w] = seen ? v : Vec<D>{};
     }

@@ -151,7 +151,7 @@ public:
         f["threads"] = omp_get_max_threads();
         if (sim.inlet()) add_inlet_figures(sim, f);
         if (fill_) fill_->add_figures(f);
-        if (cavity_) f["particles_outside_cavity"] = double(particles_outside_cavity(sim));
+        if (cavity_) f["particles_outside_cavity"] = double(cavity_->fluid_outside(p));
         if (probe_) probe_->finish(sim.time(), p, f);
         if (o_.write_files) {
             if (fill_) fill_->write(o_.out_dir, c_.write_png, c_.picture_width);
@@ -234,12 +234,6 @@ private:
         if (c.inlet.active()) for (const char* k : {"injected_mass", "outflow_mass", "fluid_mass_balance"}) cols.push_back(k);
         if (!c.geometry_file.file.empty() && c.fill.enabled) cols.push_back("fill_fraction");
         return cols;
-    }
-
-    std::size_t particles_outside_cavity(const Simulation<D>& sim) const {
-        Vec<D, double> inward{};
-        if (sim.inlet()) inward = sim.inlet()->shape().normal * (0.5 * c_.spacing);
-        return cavity_->fluid_outside(sim.particles(), inward);
     }
 
     // Simulated time, fill, step rate, particles and an ETA: from the fill rate when the run

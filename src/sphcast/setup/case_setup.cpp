@@ -159,8 +159,12 @@ CaseSetup<3> setup_from_cad(const Case& c) {
 template <int D>
 CaseSetup<D> build_case_setup(const Case& c) {
     if (c.geometry_file.file.empty()) return setup_from_boxes<D>(c);
-    if constexpr (D == 2) return setup_from_drawing(c);
-    else return setup_from_cad(c);
+    CaseSetup<D> s = [&] {
+        if constexpr (D == 2) return setup_from_drawing(c);
+        else return setup_from_cad(c);
+    }();
+    if (s.inlet) s.cavity->gate_allowance = s.inlet->shape().normal * (0.5 * c.spacing);
+    return s;
 }
 
 template CaseSetup<2> build_case_setup<2>(const Case&);

@@ -19,16 +19,17 @@ struct Cavity {
     Vec<D, double> min{}, max{};
     std::vector<std::vector<Vec<D, double>>> outlines;  // wall polylines, for pictures
     double measure = 0;                                  // area (2D) or volume (3D)
+    Vec<D, double> gate_allowance{};  // half a spacing along the inlet normal, set with an inlet
 
-    // Fluid particles outside the cavity: leaked through a wall. Testing `inward` (half a
-    // spacing along the inlet normal) further in too forgives the rows on the gate line.
-    std::size_t fluid_outside(const ParticleSet<D>& p, const Vec<D, double>& inward) const {
+    // Fluid particles outside the cavity: leaked through a wall. Testing gate_allowance
+    // further in too forgives the rows on the gate line.
+    std::size_t fluid_outside(const ParticleSet<D>& p) const {
         std::size_t n = 0;
         for (std::size_t i = 0; i < p.size(); ++i) {
             if (!is_fluid(p.kind[i])) continue;
             Vec<D, double> x;
             for (int a = 0; a < D; ++a) x[a] = p.position[i][a];
-            n += !inside(x) && !inside(x + inward);
+            n += !inside(x) && !inside(x + gate_allowance);
         }
         return n;
     }
