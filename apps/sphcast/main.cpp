@@ -104,7 +104,7 @@ void print_check(const sphcast::Case& c) {
     const double dt_v = c.viscosity > 0 ? c.viscous_factor * h * h / c.kinematic_viscosity() : INFINITY;
     std::printf("case %s (%dD): %s\n", c.name.c_str(), D, c.source_file.c_str());
     std::printf("particles: %zu (fluid %zu, wall %zu), dp = %g m, h = %g m\n", s.particles.size(),
-                s.particles.count(sphcast::Kind::fluid), s.particles.count(sphcast::Kind::wall), c.spacing, h);
+                s.particles.fluid.size(), s.particles.wall.size(), c.spacing, h);
     if (s.inlet) {
         const auto& in = *s.inlet;
         std::printf("inlet: %zu particles across a gate of %g %s, %g m/s at the start, %g kg/s of melt\n",

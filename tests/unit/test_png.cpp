@@ -16,10 +16,10 @@
 #include <unistd.h>
 
 #include "sphcast/core/error.hpp"
-#include "sphcast/output/colour_map.hpp"
-#include "sphcast/output/picture_layout.hpp"
-#include "sphcast/output/png.hpp"
-#include "sphcast/output/projection.hpp"
+#include "sphcast/pictures/colour_map.hpp"
+#include "sphcast/pictures/picture_layout.hpp"
+#include "sphcast/pictures/png.hpp"
+#include "sphcast/pictures/projection.hpp"
 
 #include "../support/temp_dir.hpp"
 

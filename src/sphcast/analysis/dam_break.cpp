@@ -26,16 +26,16 @@ class CellHash {
 public:
     using Cell = std::array<std::int64_t, D>;
 
-    CellHash(const ParticleSet<D>& p, const std::vector<std::uint32_t>& members, double cell_size)
-        : p_(p), inv_size_(1 / cell_size) {
+    CellHash(const VectorRef<D>& x, const std::vector<std::uint32_t>& members, double cell_size)
+        : x_(x), inv_size_(1 / cell_size) {
         entries_.reserve(members.size());
-        for (std::uint32_t i : members) entries_.emplace_back(hash(cell_of(p.position[i])), i);
+        for (std::uint32_t i : members) entries_.emplace_back(hash(cell_of(x[i])), i);
         std::sort(entries_.begin(), entries_.end());
     }
 
     // Number of members other than i within sqrt(radius2) of particle i, counting stops at limit.
     int count_near(std::uint32_t i, double radius2, int limit) const {
-        const Vec<D>& x = p_.position[i];
+        const Vec<D> x = x_[i];
         int found = 0;
         for (std::uint64_t key : neighbour_keys(cell_of(x))) {
             auto range = std::equal_range(entries_.begin(), entries_.end(), std::pair{key, 0u},
@@ -44,7 +44,7 @@ public:
                 if (e->second == i) continue;
                 double r2 = 0;
                 for (int a = 0; a < D; ++a) {
-                    const double d = double(p_.position[e->second][a]) - x[a];
+                    const double d = double(x_.c[a][e->second]) - x[a];
                     r2 += d * d;
                 }
                 if (r2 <= radius2 && ++found >= limit) return found;
@@ -82,7 +82,7 @@ private:
         return keys;
     }
 
-    const ParticleSet<D>& p_;
+    VectorRef<D> x_;
     double inv_size_;
     std::vector<std::pair<std::uint64_t, std::uint32_t>> entries_;
 };
@@ -149,7 +149,7 @@ bool parse_double(std::string_view s, double& v) {
 }  // namespace
 
 template <int D>
-double dam_break_front(const ParticleSet<D>& p, double spacing, double floor_y, int up_axis) {
+double dam_break_front(const ParticleGroup& fluid, double spacing, double floor_y, int up_axis) {
     if (!(spacing > 0)) throw InputError("dam_break_front: the particle spacing must be positive");
     if (up_axis <= 0 || up_axis >= D)
         throw InputError("dam_break_front: the vertical axis must be 1" + std::string(D == 3 ? " or 2" : "") +
@@ -158,10 +158,11 @@ double dam_break_front(const ParticleSet<D>& p, double spacing, double floor_y, 
     const double layer = front_layer_height * spacing;
 
     // Neighbours of layer particles can sit up to one radius outside the layer.
+    const VectorRef<D> x = vector_field<D>(fluid, "position");
     std::vector<std::uint32_t> nearby, candidates;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!is_fluid(p.kind[i]) || !finite_position(p.position[i])) continue;
-        const double h = p.position[i][up_axis] - floor_y;
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+        if (!finite_position(x[i])) continue;
+        const double h = x.c[up_axis][i] - floor_y;
         if (h < -radius || h >= layer + radius) continue;
         nearby.push_back(static_cast<std::uint32_t>(i));
         if (h >= 0 && h < layer) candidates.push_back(static_cast<std::uint32_t>(i));
@@ -169,16 +170,16 @@ double dam_break_front(const ParticleSet<D>& p, double spacing, double floor_y, 
 
     // Furthest first: the first candidate that is not spray is the front.
     std::sort(candidates.begin(), candidates.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return p.position[a][0] > p.position[b][0]; });
-    const CellHash<D> grid(p, nearby, radius);
+              [&](std::uint32_t a, std::uint32_t b) { return x.c[0][a] > x.c[0][b]; });
+    const CellHash<D> grid(x, nearby, radius);
     for (std::uint32_t i : candidates)
         if (grid.count_near(i, radius * radius, front_min_neighbours) >= front_min_neighbours)
-            return p.position[i][0];
+            return x.c[0][i];
     return std::numeric_limits<double>::quiet_NaN();
 }
 
-template double dam_break_front(const ParticleSet<2>&, double, double, int);
-template double dam_break_front(const ParticleSet<3>&, double, double, int);
+template double dam_break_front<2>(const ParticleGroup&, double, double, int);
+template double dam_break_front<3>(const ParticleGroup&, double, double, int);
 
 FrontMetrics compare_front(const std::vector<FrontSample>& sim, const std::vector<FrontSample>& experiment,
                            double t_fit_lo, double t_fit_hi, double t_max) {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/core/particle_group.hpp"
 
 namespace sphcast {
 
@@ -23,7 +23,7 @@ inline constexpr double front_layer_height = 10.0;
 // Returns NaN when no particle qualifies (no fluid yet). O(N log N) with a hashed cell grid.
 // Throws InputError unless spacing > 0 and 0 < up_axis < D.
 template <int D>
-double dam_break_front(const ParticleSet<D>& p, double spacing, double floor_y, int up_axis = D - 1);
+double dam_break_front(const ParticleGroup& fluid, double spacing, double floor_y, int up_axis = D - 1);
 
 struct FrontSample {
     double T, Z;

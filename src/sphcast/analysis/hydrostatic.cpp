@@ -31,20 +31,22 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 template <int D>
-FieldStats<D> field_stats(const ParticleSet<D>& p, double rho0, const Vec<D, double>& gravity) {
+FieldStats<D> field_stats(const ParticleGroup& fluid, double rho0, const Vec<D, double>& gravity) {
     if (!(rho0 > 0)) throw InputError("field_stats: rest density must be positive");
     FieldStats<D> s{0, 0, 0, 0, 0, 0};
     double max_speed2 = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!is_fluid(p.kind[i])) continue;
-        const double m = p.mass[i];
+    const float* mass = fluid.scalar_data("mass");
+    const float* density = fluid.scalar_data("density");
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+        const Vec<D> x = vector_at<D>(fluid, "position", i), v = vector_at<D>(fluid, "velocity", i);
+        const double m = mass[i];
         double v2 = 0, gx = 0;
         for (int a = 0; a < D; ++a) {
-            v2 += double(p.velocity[i][a]) * p.velocity[i][a];
-            gx += gravity[a] * p.position[i][a];
+            v2 += double(v[a]) * v[a];
+            gx += gravity[a] * x[a];
         }
         max_speed2 = std::max(max_speed2, v2);
-        s.max_density_deviation = std::max(s.max_density_deviation, std::abs(p.density[i] / rho0 - 1));
+        s.max_density_deviation = std::max(s.max_density_deviation, std::abs(density[i] / rho0 - 1));
         s.kinetic_energy += 0.5 * m * v2;
         s.potential_energy -= m * gx;
         s.total_mass += m;
@@ -54,7 +56,7 @@ FieldStats<D> field_stats(const ParticleSet<D>& p, double rho0, const Vec<D, dou
     return s;
 }
 
-template FieldStats<2> field_stats(const ParticleSet<2>&, double, const Vec<2, double>&);
-template FieldStats<3> field_stats(const ParticleSet<3>&, double, const Vec<3, double>&);
+template FieldStats<2> field_stats<2>(const ParticleGroup&, double, const Vec<2, double>&);
+template FieldStats<3> field_stats<3>(const ParticleGroup&, double, const Vec<3, double>&);
 
 }  // namespace sphcast

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "sphcast/core/vec.hpp"
-#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/core/particle_group.hpp"
 
 namespace sphcast {
 
@@ -32,6 +32,6 @@ struct FieldStats {
 // count (it does depend on the particle order, which the cell sort changes).
 // All zero for a set without fluid. Throws InputError if rho0 <= 0.
 template <int D>
-FieldStats<D> field_stats(const ParticleSet<D>& p, double rho0, const Vec<D, double>& gravity);
+FieldStats<D> field_stats(const ParticleGroup& fluid, double rho0, const Vec<D, double>& gravity);
 
 }  // namespace sphcast

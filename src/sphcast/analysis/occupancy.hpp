@@ -14,7 +14,7 @@
 
 #include "sphcast/analysis/grid_layout.hpp"
 #include "sphcast/analysis/voids.hpp"
-#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/core/particles.hpp"
 
 namespace sphcast {
 
@@ -60,7 +60,7 @@ public:
     void sample(double time, const std::vector<Vec<D>>& positions, const std::vector<real>& volumes, double h);
 
     // The same for the particles that carry metal (fluid and inlet_virtual), V = m / density.
-    void sample(double time, const ParticleSet<D>& p, double h);
+    void sample(double time, const Particles<D>& p, double h);
 
     const GridLayout<D>& layout() const { return layout_; }
     std::size_t cell_count() const { return layout_.cell_count(); }

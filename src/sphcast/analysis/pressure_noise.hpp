@@ -5,29 +5,30 @@
 #include <cmath>
 
 #include "sphcast/neighbours/cell_grid.hpp"
-#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/core/particle_group.hpp"
 #include "sphcast/physics/kernel.hpp"
 
 namespace sphcast {
 
 // RMS over fluid particles of p_i minus the Shepard average of the other fluid particles'
 // pressures, sum_j p_j V_j W_ij / sum_j V_j W_ij. A smooth field gives ~0, particle-scale
-// oscillation gives about its amplitude. `grid` must be built on `p`.
+// oscillation gives about its amplitude. `grid` must be built on `fluid`.
 template <int D>
-double pressure_noise_rms(const ParticleSet<D>& p, const CellGrid<D>& grid, const CubicSplineKernel<D>& kernel) {
+double pressure_noise_rms(const ParticleGroup& fluid, const CellGrid<D>& grid, const CubicSplineKernel<D>& kernel) {
+    const VectorRef<D> x = vector_field<D>(fluid, "position");
+    const float *mass = fluid.scalar_data("mass"), *density = fluid.scalar_data("density"), *pressure = fluid.scalar_data("pressure");
     double sum = 0;
     std::size_t count = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!is_fluid(p.kind[i])) continue;
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
         double weighted = 0, weight = 0;
-        grid.for_each_neighbour(p, i, [&](std::size_t j, const Vec<D>&, real r2) {
-            if (j == i || !is_fluid(p.kind[j])) return;
-            const double w = kernel.value(std::sqrt(r2)) * p.mass[j] / p.density[j];
-            weighted += w * p.pressure[j];
+        grid.for_each_neighbour(x, x[i], [&](std::size_t j, const Vec<D>&, real r2) {
+            if (j == i) return;
+            const double w = kernel.value(std::sqrt(r2)) * mass[j] / density[j];
+            weighted += w * pressure[j];
             weight += w;
         });
         if (weight <= 0) continue;
-        const double d = p.pressure[i] - weighted / weight;
+        const double d = pressure[i] - weighted / weight;
         sum += d * d;
         ++count;
     }
@@ -35,16 +36,16 @@ double pressure_noise_rms(const ParticleSet<D>& p, const CellGrid<D>& grid, cons
 }
 
 // Fluid particles with no other fluid particle within `reach` (e.g. 1.5 dp): drops that
-// left the bulk. `grid` must be built on `p` with a support of at least `reach`.
+// left the bulk. `grid` must be built on `fluid` with a support of at least `reach`.
 template <int D>
-std::size_t splashed_particles(const ParticleSet<D>& p, const CellGrid<D>& grid, double reach) {
+std::size_t splashed_particles(const ParticleGroup& fluid, const CellGrid<D>& grid, double reach) {
+    const VectorRef<D> x = vector_field<D>(fluid, "position");
     std::size_t n = 0;
     const double reach2 = reach * reach;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!is_fluid(p.kind[i])) continue;
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
         bool alone = true;
-        grid.for_each_neighbour(p, i, [&](std::size_t j, const Vec<D>&, real r2) {
-            if (j != i && is_fluid(p.kind[j]) && r2 <= reach2) alone = false;
+        grid.for_each_neighbour(x, x[i], [&](std::size_t j, const Vec<D>&, real r2) {
+            if (j != i && r2 <= reach2) alone = false;
         });
         n += alone;
     }

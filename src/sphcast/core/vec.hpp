@@ -1,6 +1,7 @@
 #pragma once
 // Small fixed-size vector used for positions, velocities and forces.
-// Dimension D (2 or 3) is a template parameter so one source serves 2D and 3D.
+// Dimension D (2 or 3) is a template parameter so one source serves 2D and 3D; the number
+// type T is a float, a double, or a SIMD pack of floats (core/simd.hpp) in the pair loops.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -49,7 +50,10 @@ template <int D, typename T>
 constexpr T norm2(const Vec<D, T>& a) { return dot(a, a); }
 
 template <int D, typename T>
-T norm(const Vec<D, T>& a) { return std::sqrt(norm2(a)); }
+T norm(const Vec<D, T>& a) {
+    using std::sqrt;  // and, found by argument-dependent lookup, the SIMD pack's sqrt
+    return sqrt(norm2(a));
+}
 
 // Number of independent components of a symmetric D x D tensor (3 in 2D, 6 in 3D).
 template <int D>
@@ -64,10 +68,10 @@ constexpr int sym_index(int a, int b) {
     else return a == 0 ? (b == 1 ? 3 : 4) : 5;
 }
 
-template <int D>
+template <int D, typename T = real>
 struct SymTensor {
-    std::array<real, sym_size<D>> c{};
-    constexpr real operator()(int a, int b) const { return c[sym_index<D>(a, b)]; }
+    std::array<T, sym_size<D>> c{};
+    constexpr const T& operator()(int a, int b) const { return c[sym_index<D>(a, b)]; }
 };
 
 }  // namespace sphcast

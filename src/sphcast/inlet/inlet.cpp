@@ -1,6 +1,9 @@
 #include "sphcast/inlet/inlet.hpp"
 
+#include <cstring>
 #include <stdexcept>
+
+#include "sphcast/exec/loops.hpp"
 
 namespace sphcast {
 
@@ -13,9 +16,10 @@ Inlet<D>::Inlet(InletShape<D> shape, ShotProfile profile, int virtual_rows, doub
 }
 
 template <int D>
-void Inlet<D>::place(ParticleSet<D>& p) {
+void Inlet<D>::place(Particles<D>& p) {
     first_id_ = p.next_id;
     const double u = profile_.gate_velocity(0);
+    ParticleGroup& g = p.inlet;
     // Row 0 (control) one row spacing upstream of the gate, virtual rows behind it.
     for (int row = 0; row <= virtual_rows_; ++row) {
         const Kind kind = row == 0 ? Kind::inlet_control : Kind::inlet_virtual;
@@ -24,49 +28,78 @@ void Inlet<D>::place(ParticleSet<D>& p) {
             home_.push_back(x);
             Vec<D> xr, vr;
             for (int a = 0; a < D; ++a) { xr[a] = real(x[a]); vr[a] = real(u * shape_.normal[a]); }
-            p.add(kind, xr, vr, real(mass_), real(rest_density_));
+            const std::size_t k = g.append();
+            vector_field<D>(g, "position").set(k, xr);
+            vector_field<D>(g, "velocity").set(k, vr);
+            g.scalar("mass")[k] = real(mass_);
+            g.scalar("density")[k] = real(rest_density_);
+            g.scalar("control_row")[k] = kind == Kind::inlet_control ? 1.f : 0.f;
+            integer_field<std::uint32_t>(g, "id")[k] = p.next_id++;
         }
     }
 }
 
 template <int D>
-void Inlet<D>::move_to_travel(ParticleSet<D>& p, double velocity) const {
+void Inlet<D>::move_to_travel(Particles<D>& p, double velocity) const {
     Vec<D> v;
     for (int a = 0; a < D; ++a) v[a] = real(velocity * shape_.normal[a]);
-    const std::ptrdiff_t n = std::ptrdiff_t(p.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        if (!is_inlet(p.kind[i])) continue;
-        const Vec<D, double> x = home_[p.id[i] - first_id_] + shape_.normal * travel_;
-        for (int a = 0; a < D; ++a) p.position[i][a] = real(x[a]);
-        p.velocity[i] = p.velocity_half[i] = v;
-    }
-}
-
-// The new fluid row takes the control particles' place and state (Sec. 4.1.2).
-template <int D>
-std::size_t Inlet<D>::spawn_row(ParticleSet<D>& p, double velocity) {
-    Vec<D> v;
-    for (int a = 0; a < D; ++a) v[a] = real(velocity * shape_.normal[a]);
-    const std::size_t n = p.size();
-    std::size_t added = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (p.kind[i] != Kind::inlet_control) continue;
-        const Vec<D, double> x = home_[p.id[i] - first_id_] + shape_.normal * travel_;
+    const VectorRef<D> x = vector_field<D>(p.inlet, "position"), vel = vector_field<D>(p.inlet, "velocity");
+    const std::uint32_t* id = integer_field<std::uint32_t>(p.inlet, "id");
+    for_each_particle(p.inlet.size(), [&](std::size_t i) {
+        const Vec<D, double> at = home_[id[i] - first_id_] + shape_.normal * travel_;
         Vec<D> xr;
-        for (int a = 0; a < D; ++a) xr[a] = real(x[a]);
-        const std::size_t k = p.add(Kind::fluid, xr, v, real(mass_), p.density[i]);
-        p.pressure[k] = p.pressure[i];
-        injected_kinetic_ += 0.5 * mass_ * double(dot(v, v));
-        injected_moment_ += x * mass_;
-        ++added;
+        for (int a = 0; a < D; ++a) xr[a] = real(at[a]);
+        x.set(i, xr);
+        vel.set(i, v);
+    });
+}
+
+// The new fluid row takes the control particles' place and state (Sec. 4.1.2): every field
+// the fluid and the inlet set both carry is copied, into the half-step copy of a state field
+// too (so a field a model declares on both groups, a temperature say, enters with the melt).
+template <int D>
+std::size_t Inlet<D>::spawn_row(Particles<D>& p, double velocity) {
+    Vec<D> v;
+    for (int a = 0; a < D; ++a) v[a] = real(velocity * shape_.normal[a]);
+    ParticleGroup &in = p.inlet, &fluid = p.fluid;
+    const float* control_row = in.scalar_data("control_row");
+    const std::uint32_t* in_id = integer_field<std::uint32_t>(in, "id");
+    std::vector<std::size_t> control;
+    for (std::size_t i = 0; i < in.size(); ++i)
+        if (control_row[i] > 0) control.push_back(i);
+    const std::size_t first = fluid.append(control.size());
+    for (FieldId f = 0; f < fluid.fields().size(); ++f) {
+        const FieldSpec& spec = fluid.spec(f);
+        if (spec.role == FieldRole::rate || spec.name == "id") continue;
+        std::string from = spec.name;
+        if (spec.role == FieldRole::half_step) from = from.substr(0, from.size() - 5);  // "_half"
+        if (!in.has(from)) continue;
+        const FieldId g = in.id(from);
+        if (in.spec(g).components != spec.components || in.spec(g).type != spec.type) continue;
+        for (int k = 0; k < spec.components; ++k)
+            for (std::size_t n = 0; n < control.size(); ++n)
+                std::memcpy(fluid.column(f, k).at(first + n), in.column(g, k).at(control[n]), fluid.column(f, k).element_bytes());
     }
-    spawned_ += added;
-    return added;
+    const VectorRef<D> x = vector_field<D>(fluid, "position"), vel = vector_field<D>(fluid, "velocity"), vel_half = vector_field<D>(fluid, "velocity_half");
+    std::uint32_t* id = integer_field<std::uint32_t>(fluid, "id");
+    for (std::size_t n = 0; n < control.size(); ++n) {
+        const std::size_t k = first + n;
+        const Vec<D, double> at = home_[in_id[control[n]] - first_id_] + shape_.normal * travel_;
+        Vec<D> xr;
+        for (int a = 0; a < D; ++a) xr[a] = real(at[a]);
+        x.set(k, xr);
+        vel.set(k, v);
+        vel_half.set(k, v);
+        id[k] = p.next_id++;
+        injected_kinetic_ += 0.5 * mass_ * double(dot(v, v));
+        injected_moment_ += at * mass_;
+    }
+    spawned_ += control.size();
+    return control.size();
 }
 
 template <int D>
-std::size_t Inlet<D>::advance(ParticleSet<D>& p, double t, double dt) {
+std::size_t Inlet<D>::advance(Particles<D>& p, double t, double dt) {
     travel_ += profile_.displacement(t, t + dt);
     const double u = profile_.gate_velocity(t + dt);
     std::size_t added = 0;
@@ -76,29 +109,6 @@ std::size_t Inlet<D>::advance(ParticleSet<D>& p, double t, double dt) {
     }
     move_to_travel(p, u);
     return added;
-}
-
-template <int D>
-void Inlet<D>::save(BinaryWriter& out) const {
-    out.vec(home_);
-    out.pod(first_id_);
-    out.pod(travel_);
-    out.pod(std::uint64_t(spawned_));
-    out.pod(injected_kinetic_);
-    out.pod(injected_moment_);
-}
-
-template <int D>
-void Inlet<D>::load(BinaryReader& in) {
-    auto home = in.vec<Vec<D, double>>();
-    if (home.size() != home_.size()) in.fail("an inlet of " + std::to_string(home.size()) + " particles, this case has " +
-                                             std::to_string(home_.size()));
-    home_ = std::move(home);
-    first_id_ = in.pod<std::uint32_t>();
-    travel_ = in.pod<double>();
-    spawned_ = std::size_t(in.pod<std::uint64_t>());
-    injected_kinetic_ = in.pod<double>();
-    injected_moment_ = in.pod<Vec<D, double>>();
 }
 
 template class Inlet<2>;

@@ -10,8 +10,7 @@
 
 #include "sphcast/inlet/inlet_shape.hpp"
 #include "sphcast/inlet/shot_profile.hpp"
-#include "sphcast/output/binary_stream.hpp"
-#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/core/particles.hpp"
 
 namespace sphcast {
 
@@ -22,13 +21,14 @@ public:
     // the kernel support (the number of wall layers).
     Inlet(InletShape<D> shape, ShotProfile profile, int virtual_rows, double rest_density);
 
-    // Adds the control row and the virtual rows at their home positions, upstream of the gate.
-    void place(ParticleSet<D>& p);
+    // Adds the control row and the virtual rows to the inlet group at their home positions,
+    // upstream of the gate.
+    void place(Particles<D>& p);
 
     // Moves the inlet particles over [t, t + dt]; each time the control row has travelled one
     // row spacing, it is copied into a new fluid row and the inlet set steps back.
     // Returns the number of fluid particles added.
-    std::size_t advance(ParticleSet<D>& p, double t, double dt);
+    std::size_t advance(Particles<D>& p, double t, double dt);
 
     const InletShape<D>& shape() const { return shape_; }
     const ShotProfile& profile() const { return profile_; }
@@ -45,14 +45,25 @@ public:
     // Upstream extent of the inlet set from the gate: the feeding duct must be this long.
     double depth() const { return (double(virtual_rows_) + 1.5) * shape_.row_spacing; }
 
-    // The moving state (travel, counts, sums, home positions) for checkpoints; load throws
+    // The moving state (travel, counts, sums, home positions) for checkpoints; a load throws
     // InputError if the saved inlet does not match this one's shape.
-    void save(BinaryWriter& out) const;
-    void load(BinaryReader& in);
+    template <class A>
+    void archive(A& a) {
+        const std::size_t rows = home_.size();
+        a(home_);
+        if constexpr (A::loading)
+            if (home_.size() != rows)
+                a.fail("an inlet of " + std::to_string(home_.size()) + " particles, this case has " + std::to_string(rows));
+        a(first_id_);
+        a(travel_);
+        a(spawned_);
+        a(injected_kinetic_);
+        a(injected_moment_);
+    }
 
 private:
-    void move_to_travel(ParticleSet<D>& p, double velocity) const;
-    std::size_t spawn_row(ParticleSet<D>& p, double velocity);
+    void move_to_travel(Particles<D>& p, double velocity) const;
+    std::size_t spawn_row(Particles<D>& p, double velocity);
 
     InletShape<D> shape_;
     ShotProfile profile_;

@@ -1,19 +1,24 @@
 #pragma once
-// Cell linked-list neighbour search (Sec. 4.2) in its sorted form: particles are
-// counting-sorted by cell every step, so a cell's particles are contiguous and
-// neighbour search is O(N). Within a cell the fluid comes first, so that the wall passes,
-// which need only the fluid around a wall particle, skip the (often far more) walls.
-// Periodic axes wrap cells and shift the pair vector.
+// Cell linked-list neighbour search (Sec. 4.2) in its sorted form, for one particle group:
+// the group is counting-sorted by cell, so a cell's particles are contiguous and so are the
+// cells of a row along x. A query hands out, for a point, the runs of particles that may lie
+// within one support of it: at most 3 rows in 2D and 9 in 3D, each one contiguous range, cells
+// whose nearest point is beyond the support left out. The loop layer tests the distances a
+// SIMD pack at a time. Periodic axes wrap the cells and shift the pair vector.
+//
+// CellGrid is this project's NeighbourSearch (neighbours/neighbour_search.hpp): the passes
+// only call build, for_each_range, cell_of and cells_near.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "sphcast/core/error.hpp"
+#include "sphcast/core/particle_group.hpp"
 #include "sphcast/core/vec.hpp"
-#include "sphcast/particles/particle_set.hpp"
 
 namespace sphcast {
 
@@ -24,84 +29,142 @@ struct Domain {
     Vec<D, double> max{};
 
     double length(int a) const { return max[a] - min[a]; }
+    bool any_periodic() const {
+        for (int a = 0; a < D; ++a) if (periodic[a]) return true;
+        return false;
+    }
 };
 
 template <int D>
 class CellGrid {
 public:
-    // Wraps periodic coordinates, sorts all particle fields by cell and builds the cell starts.
-    void build(ParticleSet<D>& p, real support, const Domain<D>& domain) {
+    // Wraps periodic coordinates, lays cells of one support over the group's particles, sorts
+    // the group's kept fields by cell and builds the cell starts.
+    void build(ParticleGroup& g, real support, const Domain<D>& domain) {
         support2_ = support * support;
         domain_ = domain;
-        wrap_periodic(p);
-        layout(p, support);
-        sort_by_cell(p);
-        std::vector<char> holds_fluid(cell_count());
-        for (std::size_t c = 0; c < holds_fluid.size(); ++c) holds_fluid[c] = has_fluid(c);
-        fluid_near_cell_ = cells_near(holds_fluid);
+        VectorRef<D> x = vector_field<D>(g, "position");
+        const std::size_t n = g.size();
+        wrap_periodic(x, n);
+        layout(x, n, support);
+        sort_by_cell(g, x, n);
     }
 
-    // Calls f(j, x_ij, r2) for every particle j within the support of particle i (i itself
-    // included, with x_ij = 0), in a fixed order: results do not depend on the thread count.
+    // Calls f(begin, end, shift) for each run [begin, end) of this group's particles that may
+    // lie within the support of point x (a superset: the caller tests the distance of
+    // x - x_j + shift), in a fixed order, so results do not depend on the thread count.
     template <typename F>
-    void for_each_neighbour(const ParticleSet<D>& p, std::size_t i, F&& f) const {
-        visit_stencil(p, i, false, f);
+    void for_each_range(const Vec<D>& x, F&& f) const {
+        if (cell_count() == 0) return;
+        const std::array<int, D> ci = cell_coords(x);
+        // Squared distances from x to its own cell's lower and upper faces: a cell whose
+        // nearest point is beyond the support holds no neighbour.
+        std::array<real, D> below{}, above{};
+        for (int a = 0; a < D; ++a) {
+            const real lower = origin_[a] + real(ci[a]) * cell_size_[a];
+            below[a] = std::max(real(0), x[a] - lower);
+            above[a] = std::max(real(0), lower + cell_size_[a] - x[a]);
+            below[a] *= below[a];
+            above[a] *= above[a];
+        }
+        const real reach = support2_ * real(1.0001);  // rounding never drops a neighbour
+        std::array<int, D> off{};
+        for (int a = 1; a < D; ++a) off[a] = -1;
+        while (true) {
+            visit_row(ci, off, below, above, reach, f);
+            int a = 1;
+            while (a < D && ++off[a] > 1) off[a++] = -1;
+            if (a == D) return;
+        }
     }
 
-    // The same for the fluid neighbours only (Kind::fluid), in the same order.
+    // Calls f(j, x - x_j (shifted), r2) for every particle j of this group (positions x_j)
+    // within the support of point x: a scalar loop for set-up and analysis, not the passes.
     template <typename F>
-    void for_each_fluid_neighbour(const ParticleSet<D>& p, std::size_t i, F&& f) const {
-        visit_stencil(p, i, true, f);
+    void for_each_neighbour(const VectorRef<D>& positions, const Vec<D>& x, F&& f) const {
+        for_each_range(x, [&](std::uint32_t b, std::uint32_t e, const Vec<D>& shift) {
+            const Vec<D> xs = x + shift;
+            for (std::uint32_t j = b; j < e; ++j) {
+                const Vec<D> x_ij = xs - positions[j];
+                const real r2 = norm2(x_ij);
+                if (r2 < support2_) f(std::size_t(j), x_ij, r2);
+            }
+        });
     }
 
-    // Whether any fluid particle lies in particle i's cell or the next ones: false means no
-    // fluid within a kernel support, so walls far from the fluid can skip their passes.
-    bool fluid_near(const ParticleSet<D>& p, std::size_t i) const { return fluid_near_cell_[cell_of(p, i)] != 0; }
+    // The cell holding point x (outside the grid: the nearest cell).
+    std::size_t cell_of(const Vec<D>& x) const { return linear(cell_coords(x)); }
 
-    // The cell holding particle i.
-    std::size_t cell_of(const ParticleSet<D>& p, std::size_t i) const { return linear(cell_coords(p.position[i])); }
+    // One flag per cell of this grid: whether the cell or one next to it holds one of the
+    // points x[0..n) (another group's positions); false means no such point within a support.
+    std::vector<char> cells_near(const VectorRef<D>& x, std::size_t n) const {
+        std::vector<char> holds(cell_count(), 0);
+        if (holds.empty()) return holds;
+        for (std::size_t i = 0; i < n; ++i) holds[cell_of(x[i])] = 1;
+        return dilate(holds);
+    }
 
-    // One flag per cell: whether the cell holds a particle i with particle_flag[i] set.
-    std::vector<char> cells_holding(const std::vector<char>& particle_flag) const {
+    // One flag per cell: whether the cell holds a particle i of this group with flag[i] set.
+    std::vector<char> cells_holding(const std::vector<char>& flag) const {
         std::vector<char> out(cell_count(), 0);
         for (std::size_t c = 0; c < out.size(); ++c)
-            for (std::uint32_t k = cell_start_[2 * c]; k < cell_start_[2 * c + 2] && !out[c]; ++k) out[c] = particle_flag[k];
+            for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1] && !out[c]; ++k) out[c] = flag[k];
         return out;
     }
 
-    // One flag per cell: whether the cell or one next to it has its cell_flag set. Computed
-    // once per pass, so that each particle's test is a single look-up.
-    std::vector<char> cells_near(const std::vector<char>& cell_flag) const {
+    // Flags grown by one cell in every direction.
+    std::vector<char> dilate(const std::vector<char>& flag) const {
         std::vector<char> out(cell_count(), 0);
-        for (std::size_t c = 0; c < out.size(); ++c)
-            if (cell_flag[c]) for_each_stencil_cell(coords_of(c), [&](std::size_t b, const std::array<int, D>&, const Vec<D>&) { out[b] = 1; });
+        for (std::size_t c = 0; c < out.size(); ++c) {
+            if (!flag[c]) continue;
+            const std::array<int, D> cc = coords_of(c);
+            std::array<int, D> off{};
+            off.fill(-1);
+            while (true) {
+                std::array<int, D> b{};
+                bool inside = true;
+                for (int a = 0; a < D; ++a) {
+                    b[a] = cc[a] + off[a];
+                    if (domain_.periodic[a]) b[a] = (b[a] + n_[a]) % n_[a];
+                    else inside = inside && b[a] >= 0 && b[a] < n_[a];
+                }
+                if (inside) out[linear(b)] = 1;
+                int a = 0;
+                while (a < D && ++off[a] > 1) off[a++] = -1;
+                if (a == D) break;
+            }
+        }
         return out;
     }
 
-    std::size_t cell_count() const { return cell_start_.empty() ? 0 : (cell_start_.size() - 1) / 2; }
-    std::size_t bytes() const { return cell_start_.capacity() * sizeof(std::uint32_t) + fluid_near_cell_.capacity(); }
+    std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
+    std::size_t bytes() const { return cell_start_.capacity() * sizeof(std::uint32_t); }
+    real support() const { return std::sqrt(support2_); }
 
 private:
-    void wrap_periodic(ParticleSet<D>& p) const {
+    void wrap_periodic(const VectorRef<D>& x, std::size_t n) const {
         for (int a = 0; a < D; ++a) {
             if (!domain_.periodic[a]) continue;
             const real lo = real(domain_.min[a]), len = real(domain_.length(a));
-            for (auto& x : p.position) {
-                if (x[a] < lo) x[a] += len;
-                else if (x[a] >= lo + len) x[a] -= len;
+            float* c = x.c[a];
+            for (std::size_t i = 0; i < n; ++i) {
+                if (c[i] < lo) c[i] += len;
+                else if (c[i] >= lo + len) c[i] -= len;
             }
         }
     }
 
-    void layout(const ParticleSet<D>& p, real support) {
+    void layout(const VectorRef<D>& x, std::size_t n, real support) {
         Vec<D> lo, hi;
-        for (int a = 0; a < D; ++a) { lo[a] = std::numeric_limits<real>::max(); hi[a] = -lo[a]; }
-        for (const auto& x : p.position)
-            for (int a = 0; a < D; ++a) { lo[a] = std::min(lo[a], x[a]); hi[a] = std::max(hi[a], x[a]); }
-        if (p.size() == 0) lo = hi = Vec<D>{};  // an empty set still gets a (one-cell) grid
+        for (int a = 0; a < D; ++a) {
+            lo[a] = std::numeric_limits<real>::max();
+            hi[a] = -lo[a];
+            for (std::size_t i = 0; i < n; ++i) { lo[a] = std::min(lo[a], x.c[a][i]); hi[a] = std::max(hi[a], x.c[a][i]); }
+        }
+        if (n == 0) lo = hi = Vec<D>{};  // an empty group still gets a (one-cell) grid
         // Far-flung particles must not blow up the cell count: grow the cells instead
         // (larger cells stay correct, only slower).
-        const double max_cells = 8.0 * double(p.size()) + 1024.0;
+        const double max_cells = 8.0 * double(n) + 1024.0;
         real size = support;
         for (int attempt = 0; attempt < 64; ++attempt) {
             double cells = 1;
@@ -132,8 +195,10 @@ private:
 
     std::array<int, D> cell_coords(const Vec<D>& x) const {
         std::array<int, D> c{};
-        for (int a = 0; a < D; ++a)
-            c[a] = std::clamp(int((x[a] - origin_[a]) * inv_cell_[a]), 0, n_[a] - 1);
+        for (int a = 0; a < D; ++a) {
+            const real s = (x[a] - origin_[a]) * inv_cell_[a];  // NaN and far points clamp too
+            c[a] = s >= real(n_[a]) ? n_[a] - 1 : (s > 0 ? int(s) : 0);
+        }
         return c;
     }
 
@@ -149,89 +214,68 @@ private:
         return c;
     }
 
-    // Bucket 2c holds cell c's fluid, bucket 2c + 1 the rest of the cell.
-    std::size_t bucket(const ParticleSet<D>& p, std::size_t i) const {
-        return 2 * linear(cell_coords(p.position[i])) + (is_fluid(p.kind[i]) ? 0 : 1);
-    }
-    bool has_fluid(std::size_t cell) const { return cell_start_[2 * cell + 1] > cell_start_[2 * cell]; }
-
-    // Stable counting sort by bucket: the new index k holds the old particle order[k]. The
-    // permutation and the sorted copy of each field live only during the sort.
-    void sort_by_cell(ParticleSet<D>& p) {
-        std::size_t buckets = 2;
-        for (int a = 0; a < D; ++a) buckets *= std::size_t(n_[a]);
-        cell_start_.assign(buckets + 1, 0);
-        const std::size_t n = p.size();
-        for (std::size_t i = 0; i < n; ++i) ++cell_start_[bucket(p, i) + 1];
-        for (std::size_t b = 0; b < buckets; ++b) cell_start_[b + 1] += cell_start_[b];
+    // Stable counting sort by cell: the new index k holds the old particle order[k].
+    void sort_by_cell(ParticleGroup& g, const VectorRef<D>& x, std::size_t n) {
+        std::size_t cells = 1;
+        for (int a = 0; a < D; ++a) cells *= std::size_t(n_[a]);
+        cell_start_.assign(cells + 1, 0);
+        std::vector<std::uint32_t> cell(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            cell[i] = std::uint32_t(cell_of(x[i]));
+            ++cell_start_[cell[i] + 1];
+        }
+        for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+        bool sorted = true;
+        for (std::size_t i = 1; i < n && sorted; ++i) sorted = cell[i - 1] <= cell[i];
+        if (sorted) return;  // walls after their first sort, or a group at rest
         std::vector<std::uint32_t> order(n);
-        std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) order[fill[bucket(p, i)]++] = std::uint32_t(i);
-        p.for_each_field([&](auto& field) { permute(field, order); });
-    }
-
-    template <typename T>
-    static void permute(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
-        std::vector<T> sorted(field.size());
-        for (std::size_t k = 0; k < field.size(); ++k) sorted[k] = field[order[k]];
-        field.swap(sorted);
-    }
-
-    // Calls f(cell, offset, shift) for each existing cell of the 3^D block around cell ci, in a
-    // fixed order; on periodic axes the block wraps and `shift` is added to pair vectors.
-    template <typename F>
-    void for_each_stencil_cell(const std::array<int, D>& ci, F&& f) const {
-        std::array<int, D> off{};
-        for (int a = 0; a < D; ++a) off[a] = -1;
-        while (true) {
-            std::array<int, D> c{};
-            Vec<D> shift{};
-            bool inside = true;
-            for (int a = 0; a < D; ++a) {
-                c[a] = ci[a] + off[a];
-                if (domain_.periodic[a]) {
-                    const real len = real(domain_.length(a));
-                    if (c[a] < 0) { c[a] += n_[a]; shift[a] = len; }
-                    else if (c[a] >= n_[a]) { c[a] -= n_[a]; shift[a] = -len; }
-                } else {
-                    inside = inside && c[a] >= 0 && c[a] < n_[a];
-                }
-            }
-            if (inside) f(linear(c), off, shift);
-            int a = 0;
-            while (a < D && ++off[a] > 1) off[a++] = -1;
-            if (a == D) return;
+        {
+            std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+            for (std::size_t i = 0; i < n; ++i) order[fill[cell[i]]++] = std::uint32_t(i);
         }
+        cell = {};
+        g.permute(order);
     }
 
+    // One row of cells along x at offsets off[1..D) from cell ci: the run of cells from ci[0] - 1
+    // to ci[0] + 1 that may hold neighbours, as one range (or two where a periodic x wraps).
     template <typename F>
-    void visit_stencil(const ParticleSet<D>& p, std::size_t i, bool fluid_only, F& f) const {
-        const Vec<D> xi = p.position[i];
-        const std::array<int, D> ci = cell_coords(xi);
-        // Squared distances from x_i to its own cell's lower and upper faces: a neighbour cell
-        // whose nearest point is beyond the support holds no neighbour and is skipped (about
-        // a quarter of the 27 cells in 3D when cells are one support wide).
-        std::array<real, D> below{}, above{};
-        for (int a = 0; a < D; ++a) {
-            const real lower = origin_[a] + real(ci[a]) * cell_size_[a];
-            below[a] = std::max(real(0), xi[a] - lower);
-            above[a] = std::max(real(0), lower + cell_size_[a] - xi[a]);
-            below[a] *= below[a];
-            above[a] *= above[a];
-        }
-        const real skip_beyond = support2_ * real(1.0001);  // rounding never drops a neighbour
-        for_each_stencil_cell(ci, [&](std::size_t cell, const std::array<int, D>& off, const Vec<D>& shift) {
-            real gap2 = 0;
-            for (int a = 0; a < D; ++a) gap2 += off[a] < 0 ? below[a] : (off[a] > 0 ? above[a] : real(0));
-            if (gap2 > skip_beyond) return;
-            const std::uint32_t end = cell_start_[2 * cell + (fluid_only ? 1 : 2)];
-            for (std::uint32_t j = cell_start_[2 * cell]; j < end; ++j) {
-                Vec<D> x_ij = xi - p.position[j];
-                x_ij += shift;
-                const real r2 = norm2(x_ij);
-                if (r2 < support2_) f(std::size_t(j), x_ij, r2);
+    void visit_row(const std::array<int, D>& ci, const std::array<int, D>& off, const std::array<real, D>& below,
+                   const std::array<real, D>& above, real reach, F& f) const {
+        std::array<int, D> c{};
+        Vec<D> shift{};
+        real gap = 0;
+        for (int a = 1; a < D; ++a) {
+            gap += off[a] < 0 ? below[a] : (off[a] > 0 ? above[a] : real(0));
+            c[a] = ci[a] + off[a];
+            if (domain_.periodic[a]) {
+                const real len = real(domain_.length(a));
+                if (c[a] < 0) { c[a] += n_[a]; shift[a] = len; }
+                else if (c[a] >= n_[a]) { c[a] -= n_[a]; shift[a] = -len; }
+            } else if (c[a] < 0 || c[a] >= n_[a]) {
+                return;
             }
-        });
+        }
+        if (gap > reach) return;
+        const int lo = gap + below[0] > reach ? ci[0] : ci[0] - 1;
+        const int hi = gap + above[0] > reach ? ci[0] : ci[0] + 1;
+        auto run = [&](int from, int to, real dx) {  // cells from..to of this row, x shifted by dx
+            c[0] = from;
+            const std::size_t first = linear(c);
+            const std::uint32_t b = cell_start_[first], e = cell_start_[first + std::size_t(to - from) + 1];
+            if (b == e) return;
+            Vec<D> s = shift;
+            s[0] = dx;
+            f(b, e, s);
+        };
+        if (!domain_.periodic[0]) {
+            run(std::max(lo, 0), std::min(hi, n_[0] - 1), 0);
+            return;
+        }
+        const real len = real(domain_.length(0));
+        if (lo < 0) run(n_[0] - 1, n_[0] - 1, len);
+        run(std::max(lo, 0), std::min(hi, n_[0] - 1), 0);
+        if (hi >= n_[0]) run(0, 0, -len);
     }
 
     Domain<D> domain_{};
@@ -240,8 +284,7 @@ private:
     Vec<D> origin_{};
     std::array<real, D> cell_size_{};
     std::array<real, D> inv_cell_{};
-    std::vector<std::uint32_t> cell_start_;  // bucket starts (see bucket()), one past the end last
-    std::vector<char> fluid_near_cell_;      // per cell: fluid in it or a cell next to it
+    std::vector<std::uint32_t> cell_start_;  // cell starts, one past the end last
 };
 
 }  // namespace sphcast

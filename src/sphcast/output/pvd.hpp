@@ -17,8 +17,10 @@ public:
     struct Entry {
         double time;
         std::string file;
+        template <class A> void archive(A& a) { a(time); a(file); }
     };
     const std::vector<Entry>& entries() const { return entries_; }
+    template <class A> void archive(A& a) { a(entries_); }
 
 private:
     std::vector<Entry> entries_;

@@ -1,8 +1,8 @@
 #include "sphcast/output/vtu.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <numeric>
-#include <stdexcept>
 #include <vector>
 
 #include "sphcast/output/atomic_file.hpp"
@@ -14,24 +14,6 @@ namespace {
 
 constexpr std::uint8_t vtk_vertex = 1;
 
-// A short field would make VTK read past its block into the next array.
-template <typename T>
-const std::vector<T>& checked(const std::vector<T>& field, std::size_t n, const char* name) {
-    if (field.size() != n)
-        throw std::logic_error(std::string("vtu: field '") + name + "' has " + std::to_string(field.size()) +
-                               " entries for " + std::to_string(n) + " particles");
-    return field;
-}
-
-template <int D>
-std::vector<float> padded_xyz(const std::vector<Vec<D>>& v, std::size_t n, const char* name) {
-    checked(v, n, name);
-    std::vector<float> xyz(3 * n, 0.0f);
-    for (std::size_t i = 0; i < n; ++i)
-        for (int a = 0; a < D; ++a) xyz[3 * i + a] = v[i][a];
-    return xyz;
-}
-
 template <typename T>
 std::vector<T> counting(std::size_t n, T first) {
     std::vector<T> v(n);
@@ -39,16 +21,56 @@ std::vector<T> counting(std::size_t n, T first) {
     return v;
 }
 
-std::vector<std::uint8_t> kind_codes(const std::vector<Kind>& kind) {
-    std::vector<std::uint8_t> codes(kind.size());
-    for (std::size_t i = 0; i < kind.size(); ++i) codes[i] = static_cast<std::uint8_t>(kind[i]);
-    return codes;
+// One field over every group, in group order, D-vectors padded to 3 components; zero where
+// a group lacks it.
+template <int D, typename T>
+std::vector<T> gathered(const Particles<D>& p, const FieldSpec& f, int out_components) {
+    std::vector<T> out(p.size() * std::size_t(out_components), T(0));
+    std::size_t first = 0;
+    p.for_each_group([&](const ParticleGroup& g) {
+        if (g.has(f.name)) {
+            const FieldId id = g.id(f.name);
+            for (int k = 0; k < f.components; ++k) {
+                const T* c = g.column(id, k).template as<T>();
+                for (std::size_t i = 0; i < g.size(); ++i) out[(first + i) * out_components + k] = c[i];
+            }
+        }
+        first += g.size();
+    });
+    return out;
+}
+
+template <int D>
+std::vector<std::uint8_t> kinds(const Particles<D>& p) {
+    std::vector<std::uint8_t> out;
+    out.reserve(p.size());
+    out.insert(out.end(), p.fluid.size(), std::uint8_t(Kind::fluid));
+    const float* control = p.inlet.scalar_data("control_row");
+    for (std::size_t i = 0; i < p.inlet.size(); ++i)
+        out.push_back(std::uint8_t(control[i] > 0 ? Kind::inlet_control : Kind::inlet_virtual));
+    out.insert(out.end(), p.wall.size(), std::uint8_t(Kind::wall));
+    return out;
+}
+
+// The output fields of all groups, each once, in the order the groups declare them.
+template <int D>
+std::vector<FieldSpec> output_fields(const Particles<D>& p) {
+    std::vector<FieldSpec> out;
+    p.for_each_group([&](const ParticleGroup& g) {
+        for (const FieldSpec& f : g.fields()) {
+            if (!f.output || f.name == "position") continue;
+            bool seen = false;
+            for (const FieldSpec& o : out) seen = seen || o.name == f.name;
+            if (!seen) out.push_back(f);
+        }
+    });
+    return out;
 }
 
 }  // namespace
 
 template <int D>
-std::string vtu_document(const ParticleSet<D>& p, double time) {
+std::string vtu_document(const Particles<D>& p, double time) {
     const std::size_t n = p.size();
     const std::string count = std::to_string(n);
     AppendedData data;
@@ -60,14 +82,15 @@ std::string vtu_document(const ParticleSet<D>& p, double time) {
     xml += data.array("TimeValue", 1, std::vector<double>{time});
     xml += "</FieldData>\n<Piece NumberOfPoints=\"" + count + "\" NumberOfCells=\"" + count + "\">\n";
     xml += "<PointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
-    xml += data.array("velocity", 3, padded_xyz<D>(p.velocity, n, "velocity"));
-    xml += data.array("pressure", 1, checked(p.pressure, n, "pressure"));
-    xml += data.array("density", 1, checked(p.density, n, "density"));
-    xml += data.array("mass", 1, checked(p.mass, n, "mass"));
-    xml += data.array("kind", 1, kind_codes(checked(p.kind, n, "kind")));
-    xml += data.array("id", 1, checked(p.id, n, "id"));
+    for (const FieldSpec& f : output_fields(p)) {
+        const int components = f.components == D ? 3 : f.components;  // VTK's vectors are 3D
+        if (f.type == FieldType::f32) xml += data.array(f.name.c_str(), components, gathered<D, float>(p, f, components));
+        else if (f.type == FieldType::u32) xml += data.array(f.name.c_str(), components, gathered<D, std::uint32_t>(p, f, components));
+        else xml += data.array(f.name.c_str(), components, gathered<D, std::uint8_t>(p, f, components));
+    }
+    xml += data.array("kind", 1, kinds(p));
     xml += "</PointData>\n<Points>\n";
-    xml += data.array("Points", 3, padded_xyz<D>(p.position, n, "position"));
+    xml += data.array("Points", 3, gathered<D, float>(p, p.fluid.spec(p.fluid.id("position")), 3));
     xml += "</Points>\n<Cells>\n";
     xml += data.array("connectivity", 1, counting<std::int64_t>(n, 0));
     xml += data.array("offsets", 1, counting<std::int64_t>(n, 1));
@@ -79,13 +102,13 @@ std::string vtu_document(const ParticleSet<D>& p, double time) {
 }
 
 template <int D>
-void write_vtu(const std::filesystem::path& path, const ParticleSet<D>& p, double time) {
+void write_vtu(const std::filesystem::path& path, const Particles<D>& p, double time) {
     write_file_atomic(path, vtu_document(p, time));
 }
 
-template std::string vtu_document<2>(const ParticleSet<2>&, double);
-template std::string vtu_document<3>(const ParticleSet<3>&, double);
-template void write_vtu<2>(const std::filesystem::path&, const ParticleSet<2>&, double);
-template void write_vtu<3>(const std::filesystem::path&, const ParticleSet<3>&, double);
+template std::string vtu_document<2>(const Particles<2>&, double);
+template std::string vtu_document<3>(const Particles<3>&, double);
+template void write_vtu<2>(const std::filesystem::path&, const Particles<2>&, double);
+template void write_vtu<3>(const std::filesystem::path&, const Particles<3>&, double);
 
 }  // namespace sphcast

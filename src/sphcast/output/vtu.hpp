@@ -5,17 +5,19 @@
 #include <filesystem>
 #include <string>
 
-#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/core/particles.hpp"
 
 namespace sphcast {
 
-// One VTK_VERTEX cell per particle; points padded to 3D (z = 0 in 2D).
-// PointData: velocity, pressure, density, mass, kind, id. FieldData: TimeValue.
+// One VTK_VERTEX cell per particle, the melt first, then the inlet set, then the walls;
+// points padded to 3D (z = 0 in 2D). PointData: every field a group declares for output
+// (velocity, pressure, density, mass, id, and whatever a model adds; a group without the
+// field writes zeros), and the particle kind (Kind). FieldData: TimeValue.
 template <int D>
-std::string vtu_document(const ParticleSet<D>& p, double time);
+std::string vtu_document(const Particles<D>& p, double time);
 
 // vtu_document written with write_file_atomic.
 template <int D>
-void write_vtu(const std::filesystem::path& path, const ParticleSet<D>& p, double time);
+void write_vtu(const std::filesystem::path& path, const Particles<D>& p, double time);
 
 }  // namespace sphcast

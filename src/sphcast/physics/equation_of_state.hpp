@@ -1,6 +1,9 @@
 #pragma once
 // Tait equation of state, Eq. 8: P = B [(rho/rho0)^gamma - 1], B = rho0 c0^2 / gamma.
 #include <cmath>
+#include <type_traits>
+
+#include "sphcast/core/simd.hpp"
 
 #include "sphcast/core/vec.hpp"
 
@@ -27,9 +30,14 @@ struct TaitEquationOfState {
     real density_for_pressure(real p) const { return rho0 * std::pow(1 + p / B, 1 / gamma); }
 
     // Local sound speed c = c0 (rho/rho0)^((gamma-1)/2), used by the time step, Eq. 14.
-    real sound_speed(real rho) const {
-        const real x = rho / rho0;
-        return gamma == 7 ? c0 * x * x * x : c0 * std::pow(x, (gamma - 1) / 2);
+    // Per pair in the artificial viscosity, so R may be a SIMD pack; gamma = 7 is the case
+    // the passes run (other exponents go through exp and log).
+    template <class R = real>
+    R sound_speed(R rho) const {
+        const R x = rho / rho0;
+        if (gamma == 7) return c0 * x * x * x;
+        if constexpr (std::is_same_v<R, real>) return c0 * std::pow(x, (gamma - 1) / 2);
+        else return c0 * stdx::exp(stdx::log(x) * ((gamma - 1) / 2));
     }
 };
 

@@ -1,13 +1,17 @@
 #pragma once
-// Cubic spline kernel of Monaghan, Eq. 4, with support 2h.
+// Cubic spline kernel of Monaghan, Eq. 4, with support 2h. A kernel is a type with value(r),
+// dwdr_over_r(r), support() and h: the passes take it as a template parameter, so a second
+// kernel is one more type like this one. R is a float or a SIMD pack (core/simd.hpp).
 #include <numbers>
 
+#include "sphcast/core/simd.hpp"
 #include "sphcast/core/vec.hpp"
 
 namespace sphcast {
 
 template <int D>
 struct CubicSplineKernel {
+    static constexpr const char* name = "cubic spline (Eq. 4)";
     real h = 1;
     real inv_h = 1;
     real alpha = 1;  // alpha_d of Eq. 4
@@ -23,24 +27,30 @@ struct CubicSplineKernel {
 
     real support() const { return 2 * h; }
 
-    // W(R, h) with R = r / h, Eq. 4.
-    real value(real r) const {
-        if (r >= 2 * h) return 0;  // tested on r: inv_h is rounded, so R can fall just short of 2
-        const real R = r * inv_h;
-        if (R >= 1) { const real s = 2 - R; return alpha * s * s * s * real(1.0 / 6.0); }
-        return alpha * (real(2.0 / 3.0) - R * R + real(0.5) * R * R * R);
+    // W(R, h) with R = r / h, Eq. 4. Zero from r = 2h on, tested on r: inv_h is rounded, so R
+    // can fall just short of 2.
+    template <class R = real>
+    R value(R r) const {
+        const R q = r * inv_h;
+        const R s = 2 - q;
+        const R outer = alpha * s * s * s * real(1.0 / 6.0);
+        const R inner = alpha * (real(2.0 / 3.0) - q * q + real(0.5) * q * q * q);
+        return select(r >= 2 * h, R(0), select(q >= 1, outer, inner));
     }
 
     // dW/dr divided by r, so that grad_i W_ij = x_ij * dwdr_over_r(r) with x_ij = x_i - x_j.
-    real dwdr_over_r(real r) const {
-        if (r >= 2 * h) return 0;
-        const real R = r * inv_h;
+    template <class R = real>
+    R dwdr_over_r(R r) const {
+        const R q = r * inv_h;
         const real scale = alpha * inv_h * inv_h;  // d/dr = (1/h) d/dR, and divide by r = R h
-        if (R >= 1) { const real s = 2 - R; return -real(0.5) * s * s * scale / R; }
-        return (-2 + real(1.5) * R) * scale;
+        const R s = 2 - q;
+        const R outer = -real(0.5) * s * s * scale / q;
+        const R inner = (-2 + real(1.5) * q) * scale;
+        return select(r >= 2 * h, R(0), select(q >= 1, outer, inner));
     }
 
-    Vec<D> gradient(const Vec<D>& x_ij, real r) const { return x_ij * dwdr_over_r(r); }
+    template <class R = real>
+    Vec<D, R> gradient(const Vec<D, R>& x_ij, R r) const { return x_ij * dwdr_over_r(r); }
 };
 
 }  // namespace sphcast

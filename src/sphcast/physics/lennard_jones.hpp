@@ -1,5 +1,7 @@
 #pragma once
-#include "sphcast/core/vec.hpp"
+// The paper's repulsive boundary force, Eq. 9, after Lennard-Jones.
+#include "sphcast/neighbours/pair.hpp"
+#include "sphcast/physics/flow_fields.hpp"
 
 namespace sphcast {
 
@@ -10,19 +12,41 @@ struct LennardJonesWall {
     int n2 = 4;
 };
 
-inline real int_pow(real x, int n) {
-    real r = 1;
+template <class R>
+R int_pow(R x, int n) {
+    R r = 1;
     for (; n > 0; --n) r *= x;
     return r;
 }
 
-// Repulsive wall force per unit mass on particle i from wall particle j, Eq. 9:
-// D [(r0/r)^n1 - (r0/r)^n2] x_ij / r^2 for r <= r0, zero beyond.
-template <int D>
-inline Vec<D> lennard_jones_wall_force(const LennardJonesWall& lj, const Vec<D>& x_ij, real r2) {
-    if (r2 >= lj.r0 * lj.r0 || r2 <= 0) return Vec<D>{};
-    const real q = lj.r0 / std::sqrt(r2);
-    return x_ij * (lj.strength * (int_pow(q, lj.n1) - int_pow(q, lj.n2)) / r2);
+// Force per unit mass on particle i from wall particle j, Eq. 9:
+// D [(r0/r)^n1 - (r0/r)^n2] x_ij / r^2 for 0 < r < r0, zero elsewhere.
+template <int D, class R = real>
+Vec<D, R> lennard_jones_wall_force(const LennardJonesWall& lj, const Vec<D, R>& x_ij, R r2) {
+    const auto inside = (r2 < lj.r0 * lj.r0) && (r2 > 0);
+    const R q = lj.r0 / sqrt_of(select(inside, r2, R(1)));
+    const R f = select(inside, lj.strength * (int_pow(q, lj.n1) - int_pow(q, lj.n2)) / r2, R(0));
+    return x_ij * f;
 }
+
+// Eq. 9 from every wall particle. Adds to s.acceleration.
+struct WallRepulsion {
+    LennardJonesWall lj;
+
+    template <int D, class R, class S>
+    void pair(S& s, const Pair<D, R>& p, const FlowView<D>&) const {
+        add_where(p.near, s.acceleration, lennard_jones_wall_force<D, R>(lj, p.x_ij, p.r2));
+    }
+};
+
+// Eq. 9 from the inlet's control row only (Sec. 4.1.2): it stops the fluid flowing back.
+struct InletRepulsion {
+    LennardJonesWall lj;
+
+    template <int D, class R, class S>
+    void pair(S& s, const Pair<D, R>& p, const FlowView<D>& j) const {
+        add_where(p.near && p.of(j.control_row) > 0, s.acceleration, lennard_jones_wall_force<D, R>(lj, p.x_ij, p.r2));
+    }
+};
 
 }  // namespace sphcast

@@ -2,15 +2,13 @@
 // Moving-least-squares density re-initialisation, Eqs. 16-20 (Colagrossi & Landrini 2003),
 // extended to 3D: the corrected kernel W^MLS_ij = (beta0 + beta . (x_i - x_j)) W_ij with
 // beta = A^-1 e_1 and A = sum_j V_j W_ij Abar_ij reproduces linear density fields exactly.
+// The sums run over the melt and the inlet set, particle i itself included.
 #include <array>
 #include <cmath>
 #include <utility>
-#include <vector>
 
-#include "sphcast/core/vec.hpp"
-#include "sphcast/neighbours/cell_grid.hpp"
-#include "sphcast/particles/particle_set.hpp"
-#include "sphcast/physics/kernel.hpp"
+#include "sphcast/exec/loops.hpp"
+#include "sphcast/physics/flow_fields.hpp"
 
 namespace sphcast {
 
@@ -42,42 +40,57 @@ bool solve_moment_system(std::array<std::array<double, N>, N> A, std::array<doub
     return true;
 }
 
-// MLS density of particle i, Eq. 16, falling back to the Shepard-normalised sum where the
-// moment matrix of Eqs. 19-20 is singular. Offsets are scaled by 1/h to keep A well scaled.
-template <int D>
-real mls_density(const ParticleSet<D>& p, const CellGrid<D>& grid, const CubicSplineKernel<D>& kernel, std::size_t i) {
-    constexpr int N = D + 1;
-    std::array<std::array<double, N>, N> A{};
-    grid.for_each_neighbour(p, i, [&](std::size_t j, const Vec<D>& x_ij, real r2) {
-        if (!takes_part_in_density(p.kind[j])) return;
-        const double vw = double(p.mass[j] / p.density[j]) * kernel.value(std::sqrt(r2));
-        std::array<double, N> basis{1.0};
-        for (int a = 0; a < D; ++a) basis[a + 1] = x_ij[a] * kernel.inv_h;
-        for (int r = 0; r < N; ++r)
-            for (int c = 0; c < N; ++c) A[r][c] += vw * basis[r] * basis[c];  // Eqs. 19-20
-    });
-    std::array<double, N> beta{};
-    const bool corrected = solve_moment_system<N>(A, beta);  // Eq. 18
-    double rho = 0;
-    grid.for_each_neighbour(p, i, [&](std::size_t j, const Vec<D>& x_ij, real r2) {
-        if (!takes_part_in_density(p.kind[j])) return;
-        const double w = kernel.value(std::sqrt(r2));
-        double w_mls = beta[0];  // Eq. 17
-        for (int a = 0; a < D; ++a) w_mls += beta[a + 1] * x_ij[a] * kernel.inv_h;
-        rho += double(p.mass[j]) * (corrected ? w_mls * w : w / A[0][0]);
-    });
-    return real(rho);
-}
+// Eqs. 19-20: A += V_j W_ij Abar_ij, with the offsets scaled by 1/h to keep A well scaled.
+struct MlsMoments {
+    static constexpr bool needs_w = true;
+    real inv_h = 1;
 
-// Re-initialises the density of every fluid particle (Eq. 16) into `out`; the others keep theirs.
+    template <int D, class R, class S>
+    void pair(S& s, const Pair<D, R>& p, const FlowView<D>& j) const {
+        const R vw = p.of(j.mass) / p.of(j.density) * p.w;
+        std::array<R, D + 1> basis;
+        basis[0] = R(1);
+        for (int a = 0; a < D; ++a) basis[a + 1] = p.x_ij[a] * inv_h;
+        for (int r = 0; r <= D; ++r)
+            for (int c = r; c <= D; ++c) add_where(p.near, s.A[r][c], vw * basis[r] * basis[c]);
+    }
+};
+
+// Eq. 16 with the corrected kernel of Eq. 17; beta = (1 / A_00, 0, ...) gives the
+// Shepard-normalised sum, used where A is singular.
 template <int D>
-void mls_density_reinitialisation(const ParticleSet<D>& p, const CellGrid<D>& grid,
-                                  const CubicSplineKernel<D>& kernel, std::vector<real>& out) {
-    const std::ptrdiff_t n = std::ptrdiff_t(p.size());
-    out.resize(p.size());
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::ptrdiff_t i = 0; i < n; ++i)
-        out[i] = is_fluid(p.kind[i]) ? mls_density(p, grid, kernel, std::size_t(i)) : p.density[i];
+struct MlsDensity {
+    static constexpr bool needs_w = true;
+    real inv_h = 1;
+    std::array<real, D + 1> beta{};  // Eq. 18
+
+    template <class R, class S>
+    void pair(S& s, const Pair<D, R>& p, const FlowView<D>& j) const {
+        R w_mls = beta[0];
+        for (int a = 0; a < D; ++a) w_mls += beta[a + 1] * p.x_ij[a] * inv_h;  // Eq. 17
+        add_where(p.near, s.rho, p.of(j.mass) * w_mls * p.w);
+    }
+};
+
+// The MLS density of particle i at x_i, Eq. 16, over the given source groups.
+template <int D, class Kernel, class... Sources>
+real mls_density(std::size_t i, const Vec<D>& x_i, const Kernel& kernel, const Sources&... sources) {
+    constexpr int N = D + 1;
+    struct Moments { std::array<std::array<Pack, N>, N> A{}; } m;
+    const MlsMoments moments{kernel.inv_h};
+    (gather(m, i, x_i, kernel, sources, moments), ...);
+    std::array<std::array<double, N>, N> A{};
+    for (int r = 0; r < N; ++r)
+        for (int c = r; c < N; ++c) A[r][c] = A[c][r] = double(total(m.A[r][c]));
+    std::array<double, N> beta{};
+    MlsDensity<D> density{kernel.inv_h};
+    if (solve_moment_system<N>(A, beta))  // Eq. 18
+        for (int k = 0; k < N; ++k) density.beta[k] = real(beta[k]);
+    else
+        density.beta[0] = real(1 / A[0][0]);
+    struct Sum { Pack rho{}; } s;
+    (gather(s, i, x_i, kernel, sources, density), ...);
+    return total(s.rho);
 }
 
 }  // namespace sphcast

@@ -6,11 +6,11 @@
 #include <filesystem>
 
 #include "sphcast/case/case.hpp"
-#include "sphcast/output/binary_stream.hpp"
+#include "sphcast/core/binary_stream.hpp"
 
 namespace sphcast {
 
-inline constexpr std::uint32_t checkpoint_format_version = 2;
+inline constexpr std::uint32_t checkpoint_format_version = 3;
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& run_dir);
 

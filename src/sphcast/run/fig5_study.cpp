@@ -9,41 +9,42 @@
 #include "sphcast/analysis/pressure_noise.hpp"
 #include "sphcast/core/error.hpp"
 #include "sphcast/output/csv.hpp"
-#include "sphcast/output/particle_pictures.hpp"
-#include "sphcast/output/picture_layout.hpp"
-#include "sphcast/output/png.hpp"
-#include "sphcast/run/simulation.hpp"
+#include "sphcast/pictures/particle_pictures.hpp"
+#include "sphcast/pictures/picture_layout.hpp"
+#include "sphcast/pictures/png.hpp"
 #include "sphcast/setup/case_setup.hpp"
+#include "sphcast/setup/solver_config.hpp"
+#include "sphcast/solver/simulation.hpp"
 
 namespace sphcast {
 namespace {
 
 Vec<2, double> gravity_2d(const Case& c) { return Vec<2, double>{{c.gravity[0], c.gravity[1]}}; }
 
-double front_x(const ParticleSet<2>& p) {
+double front_x(const Particles<2>& p) {
     double x = -1e300;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (is_fluid(p.kind[i])) x = std::max(x, double(p.position[i][0]));
+    const float* px = vector_field<2>(p.fluid, "position").c[0];
+    for (std::size_t i = 0; i < p.fluid.size(); ++i) x = std::max(x, double(px[i]));
     return x;
 }
 
 // Fills the variant's figures from the state at its end time.
 void measure(Fig5Variant& v, const Case& c, const Simulation<2>& sim) {
-    ParticleSet<2> p = sim.particles();
+    ParticleGroup fluid = sim.particles().fluid;
     CellGrid<2> grid;
-    grid.build(p, real(2 * c.h()), Domain<2>{});
+    grid.build(fluid, real(2 * c.h()), Domain<2>{});
     const CubicSplineKernel<2> kernel(real(c.h()));
     const Inlet<2>& in = *sim.inlet();
     const double u = in.profile().gate_velocity(sim.time());
     v.end_time = sim.time();
-    v.pressure_noise = pressure_noise_rms(p, grid, kernel);
+    v.pressure_noise = pressure_noise_rms<2>(fluid, grid, kernel);
     v.noise_ratio = v.pressure_noise / (0.5 * c.density * u * u);
-    const FieldStats<2> s = field_stats(p, c.density, gravity_2d(c));
+    const FieldStats<2> s = field_stats<2>(fluid, c.density, gravity_2d(c));
     const double e_in = in.injected_kinetic_energy() - dot(gravity_2d(c), in.injected_mass_moment());
     v.energy_drift = (s.kinetic_energy + s.potential_energy - e_in) / e_in;
     v.max_density_deviation = sim.max_density_deviation();
-    v.splashed = splashed_particles(p, grid, 1.5 * c.spacing);
-    v.fluid_particles = p.count(Kind::fluid);
+    v.splashed = splashed_particles<2>(fluid, grid, 1.5 * c.spacing);
+    v.fluid_particles = fluid.size();
 }
 
 struct VariantRun {
@@ -60,7 +61,7 @@ VariantRun run_variant(Case c, Fig5Variant v, double t_stop, double after_hit,
     CaseSetup<2> s = build_case_setup<2>(c);
     const Cavity<2> cavity = *s.cavity;
     const double wall_x = cavity.max[0] - 1.5 * c.spacing;
-    Simulation<2> sim(c, std::move(s.particles), s.domain, std::move(s.inlet));
+    Simulation<2> sim(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet));
     VariantRun r;
     double stop = t_stop > 0 ? t_stop : c.end_time;
     auto last_note = std::chrono::steady_clock::now();

@@ -4,8 +4,8 @@
 
 #include "sphcast/core/error.hpp"
 #include "sphcast/output/csv_io.hpp"
-#include "sphcast/output/particle_pictures.hpp"
-#include "sphcast/output/png.hpp"
+#include "sphcast/pictures/particle_pictures.hpp"
+#include "sphcast/pictures/png.hpp"
 #include "sphcast/output/vti.hpp"
 #include "sphcast/output/voids_csv.hpp"
 
@@ -17,7 +17,7 @@ FillMonitor<D>::FillMonitor(const Case& c, const Cavity<D>& cavity)
       interval_(c.fill.interval > 0 ? c.fill.interval : 0.1 * c.output_interval), voids_(voids_table<D>()) {}
 
 template <int D>
-void FillMonitor<D>::maybe_sample(double time, const ParticleSet<D>& p, bool force) {
+void FillMonitor<D>::maybe_sample(double time, const Particles<D>& p, bool force) {
     if (!force && time < next_) return;
     grid_.sample(time, p, c_.h());
     last_sample_ = time;
@@ -77,31 +77,6 @@ void FillMonitor<D>::add_figures(std::map<std::string, double>& f) const {
     }
     f["trapped_voids"] = double(trapped);
     f["trapped_measure"] = trapped_measure;
-}
-
-template <int D>
-void FillMonitor<D>::save(BinaryWriter& out) const {
-    out.vec(grid_.metal_flags());
-    out.vec(grid_.fill_times());
-    out.pod(next_);
-    out.pod(last_sample_);
-    out.pod(time_full_);
-    save_csv_rows(out, voids_);
-}
-
-template <int D>
-void FillMonitor<D>::load(BinaryReader& in) {
-    auto metal = in.vec<std::uint8_t>();
-    auto times = in.vec<double>();
-    try {
-        grid_.restore(std::move(metal), std::move(times));
-    } catch (const InputError& e) {
-        in.fail(e.what());
-    }
-    next_ = in.pod<double>();
-    last_sample_ = in.pod<double>();
-    time_full_ = in.pod<double>();
-    load_csv_rows(in, voids_);
 }
 
 template class FillMonitor<2>;

@@ -8,8 +8,10 @@
 
 #include "sphcast/analysis/occupancy.hpp"
 #include "sphcast/case/case.hpp"
-#include "sphcast/output/binary_stream.hpp"
+#include "sphcast/core/archive.hpp"
+#include "sphcast/core/error.hpp"
 #include "sphcast/output/csv.hpp"
+#include "sphcast/output/csv_io.hpp"
 #include "sphcast/setup/case_setup.hpp"
 
 namespace sphcast {
@@ -20,7 +22,7 @@ public:
     FillMonitor(const Case& c, const Cavity<D>& cavity);
 
     // Samples when the fill clock is due (or when forced, e.g. at a snapshot).
-    void maybe_sample(double time, const ParticleSet<D>& p, bool force = false);
+    void maybe_sample(double time, const Particles<D>& p, bool force = false);
     double fill_fraction() const { return grid_.fill_fraction(); }
     // Records the voids of the latest sample under `time`.
     void record_voids(double time);
@@ -29,8 +31,25 @@ public:
     void add_figures(std::map<std::string, double>& figures) const;
     const OccupancyGrid<D>& grid() const { return grid_; }
     // The grid's flags and fill times, the sampling clock, the voids history and the fill time.
-    void save(BinaryWriter& out) const;
-    void load(BinaryReader& in);
+    template <class A>
+    void archive(A& a) {
+        std::vector<std::uint8_t> metal;
+        std::vector<double> times;
+        if constexpr (!A::loading) { metal = grid_.metal_flags(); times = grid_.fill_times(); }
+        a(metal);
+        a(times);
+        if constexpr (A::loading) {
+            try {
+                grid_.restore(std::move(metal), std::move(times));
+            } catch (const InputError& e) {
+                a.fail(e.what());
+            }
+        }
+        a(next_);
+        a(last_sample_);
+        a(time_full_);
+        archive_rows(a, voids_);
+    }
 
 private:
     const Case& c_;

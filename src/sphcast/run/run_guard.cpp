@@ -25,13 +25,15 @@ bool finite_vec(const Vec<D>& v) {
 }  // namespace
 
 template <int D>
-RunGuard<D>::RunGuard(const Case& c, const ParticleSet<D>& setup, GuardLimits limits)
+RunGuard<D>::RunGuard(const Case& c, const Particles<D>& setup, GuardLimits limits)
     : limits_(limits), min_dt_(limits.min_dt_ratio * c.cfl_factor * c.h() / c.c0()) {
     for (int a = 0; a < D; ++a) { lo_[a] = std::numeric_limits<double>::max(); hi_[a] = -lo_[a]; }
     auto include = [&](const auto& x) {
         for (int a = 0; a < D; ++a) { lo_[a] = std::min(lo_[a], double(x[a])); hi_[a] = std::max(hi_[a], double(x[a])); }
     };
-    for (const auto& x : setup.position) include(x);
+    setup.for_each_group([&](const ParticleGroup& g) {
+        for (std::size_t i = 0; i < g.size(); ++i) include(vector_at<D>(g, "position", i));
+    });
     for (const BoxSpec& box : c.outlets) { include(box.min); include(box.max); }
     double extent = 0;
     for (int a = 0; a < D; ++a) extent = std::max(extent, hi_[a] - lo_[a]);
@@ -40,12 +42,13 @@ RunGuard<D>::RunGuard(const Case& c, const ParticleSet<D>& setup, GuardLimits li
 }
 
 template <int D>
-void RunGuard<D>::fail(const Simulation<D>& sim, std::size_t i, const std::string& what, const std::string& fix) const {
+void RunGuard<D>::fail(const Simulation<D>& sim, const ParticleGroup* g, std::size_t i, const std::string& what,
+                       const std::string& fix) const {
     std::ostringstream msg;
     msg << what << " at t = " << sim.time() << " s (step " << sim.steps() << ")";
-    if (i < sim.particles().size()) {
-        const auto& x = sim.particles().position[i];
-        msg << ", particle " << sim.particles().id[i] << " at (";
+    if (g) {
+        const Vec<D> x = vector_at<D>(*g, "position", i);
+        msg << ", particle " << integer_field<std::uint32_t>(*g, "id")[i] << " at (";
         for (int a = 0; a < D; ++a) msg << (a ? ", " : "") << x[a];
         msg << ")";
     }
@@ -55,23 +58,28 @@ void RunGuard<D>::fail(const Simulation<D>& sim, std::size_t i, const std::strin
 
 template <int D>
 void RunGuard<D>::check_particles(const Simulation<D>& sim) const {
-    const auto& p = sim.particles();
-    const double rho0 = sim.model().eos.rho0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (is_wall(p.kind[i])) continue;
-        if (!finite_vec<D>(p.position[i]) || !finite_vec<D>(p.velocity[i]) || !std::isfinite(p.density[i]))
-            fail(sim, i, "a particle's position, velocity or density is not finite", stability_fix);
-        if (!is_fluid(p.kind[i])) continue;
+    const Particles<D>& p = sim.particles();
+    const double rho0 = sim.config().rest_density;
+    for (const ParticleGroup* g : {&p.fluid, &p.inlet}) {
+        const VectorRef<D> x = vector_field<D>(*g, "position"), v = vector_field<D>(*g, "velocity");
+        const float* density = g->scalar_data("density");
+        for (std::size_t i = 0; i < g->size(); ++i)
+            if (!finite_vec<D>(x[i]) || !finite_vec<D>(v[i]) || !std::isfinite(density[i]))
+                fail(sim, g, i, "a particle's position, velocity or density is not finite", stability_fix);
+    }
+    const VectorRef<D> x = vector_field<D>(p.fluid, "position");
+    const float* density = p.fluid.scalar_data("density");
+    for (std::size_t i = 0; i < p.fluid.size(); ++i) {
         for (int a = 0; a < D; ++a)
-            if (p.position[i][a] < lo_[a] || p.position[i][a] > hi_[a])
-                fail(sim, i, "a fluid particle left the domain (far outside the walls)",
+            if (x.c[a][i] < lo_[a] || x.c[a][i] > hi_[a])
+                fail(sim, &p.fluid, i, "a fluid particle left the domain (far outside the walls)",
                      "check that the walls are closed and thick enough, or " + std::string(stability_fix));
-        const double dev = std::abs(p.density[i] / rho0 - 1);
+        const double dev = std::abs(density[i] / rho0 - 1);
         if (dev > limits_.max_density_deviation) {
             std::ostringstream what;
             what << "the density deviates " << 100 * dev << " % from the rest density (limit "
                  << 100 * limits_.max_density_deviation << " %)";
-            fail(sim, i, what.str(), "raise fluid.max_velocity (a stiffer equation of state), or " + std::string(stability_fix));
+            fail(sim, &p.fluid, i, what.str(), "raise fluid.max_velocity (a stiffer equation of state), or " + std::string(stability_fix));
         }
     }
 }
@@ -83,7 +91,7 @@ void RunGuard<D>::check_time_step(const Simulation<D>& sim) {
     std::ostringstream what;
     what << "the time step collapsed to " << sim.last_dt() << " s (below " << min_dt_ << " s for "
          << tiny_steps_ << " steps)";
-    fail(sim, std::numeric_limits<std::size_t>::max(), what.str(), stability_fix);
+    fail(sim, nullptr, 0, what.str(), stability_fix);
 }
 
 template <int D>

@@ -11,7 +11,7 @@
 #include <cstddef>
 
 #include "sphcast/case/case.hpp"
-#include "sphcast/run/simulation.hpp"
+#include "sphcast/solver/simulation.hpp"
 
 namespace sphcast {
 
@@ -25,13 +25,15 @@ template <int D>
 class RunGuard {
 public:
     // The domain box is taken from the set-up particles (before any step).
-    RunGuard(const Case& c, const ParticleSet<D>& setup, GuardLimits limits = {});
+    RunGuard(const Case& c, const Particles<D>& setup, GuardLimits limits = {});
 
     // Throws RunError if the state after the latest step is unhealthy.
     void check(const Simulation<D>& sim);
 
 private:
-    [[noreturn]] void fail(const Simulation<D>& sim, std::size_t i, const std::string& what, const std::string& fix) const;
+    // i: the particle of group g at fault (none when g is null).
+    [[noreturn]] void fail(const Simulation<D>& sim, const ParticleGroup* g, std::size_t i, const std::string& what,
+                           const std::string& fix) const;
     void check_particles(const Simulation<D>& sim) const;
     void check_time_step(const Simulation<D>& sim);
 

@@ -22,19 +22,20 @@ const WallBoxSpec& tank_of(const Case& c) {
 // last quarter of the run (the weakly compressible column rings acoustically), and the
 // residual speed at the end.
 template <int D>
-class HydrostaticProbe : public ValidationProbe<D> {
+class HydrostaticProbe : public ArchivedProbe<D, HydrostaticProbe<D>> {
 public:
     explicit HydrostaticProbe(const Case& c) : c_(c), tank_(tank_of(c)), g_(c.gravity_magnitude()) {}
 
-    void sample(double time, const ParticleSet<D>& p) override {
+    void sample(double time, const Particles<D>& p) override {
         if (time < c_.start_time + 0.75 * (c_.end_time - c_.start_time)) return;
         const double H = column_height(p);
         std::vector<double> y, pr;
         const int up = D - 1;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (!is_fluid(p.kind[i])) continue;
-            const double h = p.position[i][up] - tank_.min[up];
-            if (h > 0.1 * H && h < 0.7 * H) { y.push_back(h); pr.push_back(p.pressure[i]); }
+        const VectorRef<D> x = vector_field<D>(p.fluid, "position");
+        const float* pressure = p.fluid.scalar_data("pressure");
+        for (std::size_t i = 0; i < p.fluid.size(); ++i) {
+            const double h = x.c[up][i] - tank_.min[up];
+            if (h > 0.1 * H && h < 0.7 * H) { y.push_back(h); pr.push_back(pressure[i]); }
         }
         const LineFit fit = fit_line(y, pr);
         // The fluid's lowest face lies half a spacing above the wall particles.
@@ -42,12 +43,11 @@ public:
         slope_.push_back(-fit.slope);
     }
 
-    void finish(double, const ParticleSet<D>& p, std::map<std::string, double>& f) override {
+    void finish(double, const Particles<D>& p, std::map<std::string, double>& f) override {
         const double H = column_height(p), expected = c_.density * g_ * H;
         const double bottom = mean(bottom_), slope = mean(slope_);
         double vmax = 0;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (is_fluid(p.kind[i])) vmax = std::max(vmax, double(norm(p.velocity[i])));
+        for (std::size_t i = 0; i < p.fluid.size(); ++i) vmax = std::max(vmax, double(norm(vector_at<D>(p.fluid, "velocity", i))));
         f["hydrostatic_height"] = H;
         f["hydrostatic_bottom_pressure"] = bottom;
         f["hydrostatic_expected_pressure"] = expected;
@@ -57,8 +57,8 @@ public:
         f["hydrostatic_samples"] = double(bottom_.size());
     }
 
-    void save(BinaryWriter& out) const override { out.vec(bottom_); out.vec(slope_); }
-    void load(BinaryReader& in) override { bottom_ = in.vec<double>(); slope_ = in.vec<double>(); }
+    template <class A>
+    void state(A& a) { a(bottom_); a(slope_); }
 
 private:
     static double mean(const std::vector<double>& v) {
@@ -69,11 +69,11 @@ private:
     }
     // Height of the column from its mass: fluid rows between the side walls fill
     // (extent - dp) of each horizontal axis.
-    double column_height(const ParticleSet<D>& p) const {
+    double column_height(const Particles<D>& p) const {
         double area = 1, volume = 0;
         for (int a = 0; a < D - 1; ++a) area *= (tank_.max[a] - tank_.min[a] - c_.spacing);
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (is_fluid(p.kind[i])) volume += p.mass[i] / c_.density;
+        const float* mass = p.fluid.scalar_data("mass");
+        for (std::size_t i = 0; i < p.fluid.size(); ++i) volume += mass[i] / c_.density;
         return volume / area;
     }
 
@@ -85,7 +85,7 @@ private:
 
 // Dam break: the front Z(T) against Martin & Moyce (front speed, shifted and raw RMS).
 template <int D>
-class DamBreakProbe : public ValidationProbe<D> {
+class DamBreakProbe : public ArchivedProbe<D, DamBreakProbe<D>> {
 public:
     explicit DamBreakProbe(const Case& c)
         : c_(c), tank_(tank_of(c)), a_(c.validation.column_width), g_(c.gravity_magnitude()) {
@@ -94,8 +94,8 @@ public:
         experiment_ = read_front_csv(c.validation.data);
     }
 
-    void sample(double time, const ParticleSet<D>& p) override {
-        const double z = dam_break_front(p, c_.spacing, tank_.min[D - 1], D - 1);
+    void sample(double time, const Particles<D>& p) override {
+        const double z = dam_break_front<D>(p.fluid, c_.spacing, tank_.min[D - 1], D - 1);
         if (!std::isfinite(z)) return;
         const double T = (time - c_.start_time) * std::sqrt(2 * g_ / a_);
         if (!front_.empty() && T <= front_.back().T) return;
@@ -103,7 +103,7 @@ public:
         front_.push_back({T, (z + 0.5 * c_.spacing - tank_.min[0]) / a_});
     }
 
-    void finish(double, const ParticleSet<D>&, std::map<std::string, double>& f) override {
+    void finish(double, const Particles<D>&, std::map<std::string, double>& f) override {
         const FrontMetrics m = compare_front(front_, experiment_);
         f["dam_break_speed_sim"] = m.speed_sim;
         f["dam_break_speed_exp"] = m.speed_exp;
@@ -115,8 +115,8 @@ public:
         f["dam_break_points"] = m.points;
     }
 
-    void save(BinaryWriter& out) const override { out.vec(front_); }
-    void load(BinaryReader& in) override { front_ = in.vec<FrontSample>(); }
+    template <class A>
+    void state(A& a) { a(front_); }
 
 private:
     const Case& c_;
@@ -127,13 +127,13 @@ private:
 
 // Plane Poiseuille flow: velocity profile u(y) against the start-up series, L2 relative to the peak.
 template <int D>
-class PoiseuilleProbe : public ValidationProbe<D> {
+class PoiseuilleProbe : public ArchivedProbe<D, PoiseuilleProbe<D>> {
 public:
     explicit PoiseuilleProbe(const Case& c) : c_(c), tank_(tank_of(c)), L_(c.validation.gap) {
         if (!(L_ > 0)) throw InputError(c.source_file + ": validation.gap must be > 0 for Poiseuille flow");
     }
 
-    void sample(double time, const ParticleSet<D>& p) override {
+    void sample(double time, const Particles<D>& p) override {
         const double t = time - c_.start_time;
         // The series solution is costly: compare a hundred times over the run.
         if (t <= 0 || t < next_) return;
@@ -145,7 +145,7 @@ public:
             if (tau >= milestones_[k] && at_milestone_[k] < 0) at_milestone_[k] = e;
     }
 
-    void finish(double time, const ParticleSet<D>& p, std::map<std::string, double>& f) override {
+    void finish(double time, const Particles<D>& p, std::map<std::string, double>& f) override {
         const double t = time - c_.start_time;
         f["poiseuille_l2_final"] = error_at(t, p);
         f["poiseuille_l2_transient_max"] = transient_max_;
@@ -155,24 +155,19 @@ public:
         f["poiseuille_diffusion_time"] = c_.kinematic_viscosity() * t / (L_ * L_);
     }
 
-    void save(BinaryWriter& out) const override {
-        out.pod(next_);
-        out.pod(transient_max_);
-        for (double e : at_milestone_) out.pod(e);
-    }
-    void load(BinaryReader& in) override {
-        next_ = in.pod<double>();
-        transient_max_ = in.pod<double>();
-        for (double& e : at_milestone_) e = in.pod<double>();
+    template <class A>
+    void state(A& a) {
+        a(next_);
+        a(transient_max_);
+        for (double& e : at_milestone_) a(e);
     }
 
 private:
-    double error_at(double t, const ParticleSet<D>& p) const {
+    double error_at(double t, const Particles<D>& p) const {
         std::vector<double> y, u;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (!is_fluid(p.kind[i])) continue;
-            y.push_back(p.position[i][1] - tank_.min[1]);
-            u.push_back(p.velocity[i][0]);
+        for (std::size_t i = 0; i < p.fluid.size(); ++i) {
+            y.push_back(vector_at<D>(p.fluid, "position", i)[1] - tank_.min[1]);
+            u.push_back(vector_at<D>(p.fluid, "velocity", i)[0]);
         }
         return profile_l2_error(y, u, t, L_, c_.kinematic_viscosity(), c_.gravity[0]);
     }
@@ -203,16 +198,16 @@ std::unique_ptr<ValidationProbe<D>> make_validation_probe(const Case& c) {
 }
 
 template <int D>
-std::size_t particles_outside_walls(const Case& c, const ParticleSet<D>& p) {
+std::size_t particles_outside_walls(const Case& c, const Particles<D>& p) {
     if (c.wall_boxes.empty()) return 0;
     const WallBoxSpec& box = c.wall_boxes.front();
     std::size_t n = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!is_fluid(p.kind[i])) continue;
+    const VectorRef<D> pos = vector_field<D>(p.fluid, "position");
+    for (std::size_t i = 0; i < p.fluid.size(); ++i) {
         bool out = false;
         for (int a = 0; a < D; ++a) {
             if (c.periodic[a]) continue;
-            const double x = p.position[i][a];
+            const double x = pos.c[a][i];
             out = out || (x <= box.min[a] && !face_open(box, a, -1)) || (x >= box.max[a] && !face_open(box, a, +1));
         }
         n += out;
@@ -222,7 +217,7 @@ std::size_t particles_outside_walls(const Case& c, const ParticleSet<D>& p) {
 
 template std::unique_ptr<ValidationProbe<2>> make_validation_probe<2>(const Case&);
 template std::unique_ptr<ValidationProbe<3>> make_validation_probe<3>(const Case&);
-template std::size_t particles_outside_walls<2>(const Case&, const ParticleSet<2>&);
-template std::size_t particles_outside_walls<3>(const Case&, const ParticleSet<3>&);
+template std::size_t particles_outside_walls<2>(const Case&, const Particles<2>&);
+template std::size_t particles_outside_walls<3>(const Case&, const Particles<3>&);
 
 }  // namespace sphcast

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "sphcast/case/case.hpp"
-#include "sphcast/output/binary_stream.hpp"
-#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/core/archive.hpp"
+#include "sphcast/core/particles.hpp"
 
 namespace sphcast {
 
@@ -17,10 +17,19 @@ template <int D>
 class ValidationProbe {
 public:
     virtual ~ValidationProbe() = default;
-    virtual void sample(double time, const ParticleSet<D>& p) = 0;
-    virtual void finish(double time, const ParticleSet<D>& p, std::map<std::string, double>& figures) = 0;
-    virtual void save(BinaryWriter& out) const = 0;
-    virtual void load(BinaryReader& in) = 0;
+    virtual void sample(double time, const Particles<D>& p) = 0;
+    virtual void finish(double time, const Particles<D>& p, std::map<std::string, double>& figures) = 0;
+    // Its samples in a checkpoint; each probe lists them once, in state().
+    virtual void archive(Saver& a) = 0;
+    virtual void archive(Loader& a) = 0;
+};
+
+// Implements both archive() directions of a probe from its template state(a).
+template <int D, class Probe>
+class ArchivedProbe : public ValidationProbe<D> {
+public:
+    void archive(Saver& a) override { static_cast<Probe*>(this)->state(a); }
+    void archive(Loader& a) override { static_cast<Probe*>(this)->state(a); }
 };
 
 // nullptr for validation.type: none.
@@ -30,6 +39,6 @@ std::unique_ptr<ValidationProbe<D>> make_validation_probe(const Case& c);
 // Fluid particles beyond a closed face of the first wall box (fluid above an open lid is
 // not lost): zero for a watertight set-up.
 template <int D>
-std::size_t particles_outside_walls(const Case& c, const ParticleSet<D>& p);
+std::size_t particles_outside_walls(const Case& c, const Particles<D>& p);
 
 }  // namespace sphcast

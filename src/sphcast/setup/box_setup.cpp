@@ -5,6 +5,9 @@
 
 #include "sphcast/core/error.hpp"
 #include "sphcast/physics/equation_of_state.hpp"
+#include "sphcast/setup/particle_writer.hpp"
+#include "sphcast/setup/solver_config.hpp"
+#include "sphcast/solver/simulation.hpp"
 
 namespace sphcast {
 namespace {
@@ -53,7 +56,7 @@ void for_each_index(const std::array<int, D>& lo, const std::array<int, D>& hi, 
 }
 
 template <int D>
-void add_wall_box(ParticleSet<D>& p, const WallBoxSpec& box, const Case& c, int rows, real mass) {
+void add_wall_box(Particles<D>& p, const WallBoxSpec& box, const Case& c, int rows, real mass) {
     const int behind = rows - 1;
     std::array<AxisLattice, D> lat;
     std::array<int, D> lo{}, hi{};
@@ -82,13 +85,12 @@ void add_wall_box(ParticleSet<D>& p, const WallBoxSpec& box, const Case& c, int 
         }
         if (!wall) return;
         const Vec<D> dir = depth2 > 0 ? behind_dir : face_dir;
-        p.add(Kind::wall, lattice_point<D>(lat, k), Vec<D>{}, mass, real(c.density), dir * (1 / norm(dir)),
-              real(std::sqrt(depth2)));
+        add_wall_particle<D>(p, lattice_point<D>(lat, k), mass, real(c.density), dir * (1 / norm(dir)), real(std::sqrt(depth2)));
     });
 }
 
 template <int D>
-void add_wall_plane(ParticleSet<D>& p, const WallPlaneSpec& plane, const Case& c, int rows, real mass) {
+void add_wall_plane(Particles<D>& p, const WallPlaneSpec& plane, const Case& c, int rows, real mass) {
     const Vec<D> normal = Vec<D>::unit(plane.axis) * real(plane.fluid_side);
     std::array<AxisLattice, D> lat;
     std::array<int, D> lo{}, hi{};
@@ -102,13 +104,12 @@ void add_wall_plane(ParticleSet<D>& p, const WallPlaneSpec& plane, const Case& c
         hi[a] = c.periodic[a] ? lat[a].n - 1 : lat[a].n;
     }
     for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
-        p.add(Kind::wall, lattice_point<D>(lat, k), Vec<D>{}, mass, real(c.density), normal,
-              real(k[plane.axis] * c.spacing));
+        add_wall_particle<D>(p, lattice_point<D>(lat, k), mass, real(c.density), normal, real(k[plane.axis] * c.spacing));
     });
 }
 
 template <int D>
-void add_fluid_box(ParticleSet<D>& p, const FluidBoxSpec& box, const Case& c, real mass) {
+void add_fluid_box(Particles<D>& p, const FluidBoxSpec& box, const Case& c, real mass) {
     std::array<AxisLattice, D> lat;
     std::array<int, D> lo{}, hi{};
     for (int a = 0; a < D; ++a) {
@@ -117,37 +118,28 @@ void add_fluid_box(ParticleSet<D>& p, const FluidBoxSpec& box, const Case& c, re
     }
     const Vec<D> v = to_vec<D>(box.velocity);
     for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
-        p.add(Kind::fluid, lattice_point<D>(lat, k), v, mass, real(c.density));
+        add_fluid_particle<D>(p, lattice_point<D>(lat, k), v, mass, real(c.density));
     });
 }
 
 // Removes fluid particles that sit within 3/4 dp of a wall particle.
 template <int D>
-ParticleSet<D> drop_fluid_on_walls(ParticleSet<D> p, const Case& c, const Domain<D>& domain) {
+void drop_fluid_on_walls(Particles<D>& p, const Case& c, const Domain<D>& domain) {
     const real reach = real(0.75 * c.spacing);
-    CellGrid<D> grid;
-    grid.build(p, reach, domain);
-    std::vector<char> keep(p.size(), 1);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!is_fluid(p.kind[i])) continue;
-        grid.for_each_neighbour(p, i, [&](std::size_t j, const Vec<D>&, real) {
-            if (is_wall(p.kind[j])) keep[i] = 0;
-        });
-    }
-    // Rebuild in id order (walls first, then fluid), so the set-up does not depend on the grid.
-    std::vector<std::size_t> by_id(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i) by_id[p.id[i]] = i;
-    ParticleSet<D> out;
-    for (std::size_t i : by_id)
-        if (keep[i]) out.add(p.kind[i], p.position[i], p.velocity[i], p.mass[i], p.density[i], p.wall_normal[i], p.wall_depth[i]);
-    return out;
+    CellGrid<D> walls;
+    walls.build(p.wall, reach, domain);
+    const VectorRef<D> wx = vector_field<D>(p.wall, "position"), fx = vector_field<D>(p.fluid, "position");
+    std::vector<char> drop(p.fluid.size(), 0);
+    for (std::size_t i = 0; i < p.fluid.size(); ++i)
+        walls.for_each_neighbour(wx, fx[i], [&](std::size_t, const Vec<D>&, real) { drop[i] = 1; });
+    p.fluid.erase_flagged(drop);
 }
 
 // Hydrostatic initial density: p = rho0 |g| (surface - height), surface half a spacing above
 // the highest particle of the fluid, inverted through Eq. 8. Gravity along a periodic axis
 // drives a flow and builds no hydrostatic pressure.
 template <int D>
-void set_hydrostatic_density(ParticleSet<D>& p, const Case& c) {
+void set_hydrostatic_density(ParticleGroup& fluid, const Case& c) {
     Vec<D, double> g;
     double g_norm = 0;
     for (int a = 0; a < D; ++a) { g[a] = c.periodic[a] ? 0.0 : c.gravity[a]; g_norm += g[a] * g[a]; }
@@ -158,16 +150,15 @@ void set_hydrostatic_density(ParticleSet<D>& p, const Case& c) {
         for (int a = 0; a < D; ++a) s -= g[a] / g_norm * x[a];
         return s;
     };
+    const VectorRef<D> x = vector_field<D>(fluid, "position");
     double surface = -1e300;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (is_fluid(p.kind[i])) surface = std::max(surface, height(p.position[i]));
+    for (std::size_t i = 0; i < fluid.size(); ++i) surface = std::max(surface, height(x[i]));
     surface += 0.5 * c.spacing;
     const TaitEquationOfState eos(real(c.density), real(c.c0()), real(c.gamma));
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!is_fluid(p.kind[i])) continue;
-        const real rho = eos.density_for_pressure(real(c.density * g_norm * (surface - height(p.position[i]))));
-        p.density[i] = p.density_half[i] = rho;
-        p.pressure[i] = eos.tait_pressure(rho);
+    const ScalarRef rho = fluid.scalar("density"), rho_half = fluid.scalar("density_half"), pressure = fluid.scalar("pressure");
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+        rho[i] = rho_half[i] = eos.density_for_pressure(real(c.density * g_norm * (surface - height(x[i]))));
+        pressure[i] = eos.tait_pressure(rho[i]);
     }
 }
 
@@ -200,16 +191,16 @@ template <int D>
 Setup<D> build_box_setup(const Case& c) {
     const real mass = real(c.density * std::pow(c.spacing, D));
     const int rows = wall_layer_count(c);
-    ParticleSet<D> p;
+    Setup<D> s{make_particles<D>(solver_config_of(c)), domain_of<D>(c)};
+    Particles<D>& p = s.particles;
     for (const auto& box : c.wall_boxes) add_wall_box(p, box, c, rows, mass);
     for (const auto& plane : c.wall_planes) add_wall_plane(p, plane, c, rows, mass);
     for (const auto& box : c.fluid_boxes) add_fluid_box(p, box, c, mass);
-    Setup<D> s{{}, domain_of<D>(c)};
-    s.particles = drop_fluid_on_walls(std::move(p), c, s.domain);
-    if (s.particles.count(Kind::fluid) == 0 && !c.fluid_boxes.empty())
+    drop_fluid_on_walls(p, c, s.domain);
+    if (p.fluid.empty() && !c.fluid_boxes.empty())
         throw InputError(c.source_file + ": the case has no fluid particles: every fluid box lies on walls; "
                          "check geometry.fluid_boxes against geometry.wall_boxes");
-    set_hydrostatic_density(s.particles, c);
+    set_hydrostatic_density<D>(p.fluid, c);
     return s;
 }
 

@@ -2,13 +2,13 @@
 // Particle set-up for simple geometry: fluid blocks, hollow wall boxes and wall planes.
 #include "sphcast/case/case.hpp"
 #include "sphcast/neighbours/cell_grid.hpp"
-#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/core/particles.hpp"
 
 namespace sphcast {
 
 template <int D>
 struct Setup {
-    ParticleSet<D> particles;
+    Particles<D> particles;
     Domain<D> domain;
 };
 

@@ -8,7 +8,7 @@
 #include "sphcast/case/case.hpp"
 #include "sphcast/geometry/outline.hpp"
 #include "sphcast/inlet/inlet.hpp"
-#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/core/particles.hpp"
 #include "sphcast/setup/box_setup.hpp"
 
 namespace sphcast {
@@ -23,12 +23,12 @@ struct Cavity {
 
     // Fluid particles outside the cavity: leaked through a wall. Testing gate_allowance
     // further in too forgives the rows on the gate line.
-    std::size_t fluid_outside(const ParticleSet<D>& p) const {
+    std::size_t fluid_outside(const Particles<D>& p) const {
         std::size_t n = 0;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (!is_fluid(p.kind[i])) continue;
+        for (std::size_t i = 0; i < p.fluid.size(); ++i) {
+            const Vec<D> xf = vector_at<D>(p.fluid, "position", i);
             Vec<D, double> x;
-            for (int a = 0; a < D; ++a) x[a] = p.position[i][a];
+            for (int a = 0; a < D; ++a) x[a] = xf[a];
             n += !inside(x) && !inside(x + gate_allowance);
         }
         return n;
@@ -37,7 +37,7 @@ struct Cavity {
 
 template <int D>
 struct CaseSetup {
-    ParticleSet<D> particles;
+    Particles<D> particles;
     Domain<D> domain;
     std::optional<Inlet<D>> inlet;
     std::optional<Cavity<D>> cavity;  // set when the case has a die drawing

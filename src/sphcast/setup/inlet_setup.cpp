@@ -39,7 +39,7 @@ ShotProfile shot_profile_of(const Case& c, double gate_measure) {
 }
 
 template <int D>
-std::optional<Inlet<D>> place_inlet(const Case& c, InletShape<D> shape, ParticleSet<D>& p) {
+std::optional<Inlet<D>> place_inlet(const Case& c, InletShape<D> shape, Particles<D>& p) {
     if (!c.inlet.active()) return std::nullopt;
     const double gate = shape.gate_measure;
     Inlet<D> inlet(std::move(shape), shot_profile_of(c, gate), wall_layer_count(c), c.density);
@@ -49,7 +49,7 @@ std::optional<Inlet<D>> place_inlet(const Case& c, InletShape<D> shape, Particle
 
 template InletShape<2> inlet_shape_of<2>(const Case&);
 template InletShape<3> inlet_shape_of<3>(const Case&);
-template std::optional<Inlet<2>> place_inlet<2>(const Case&, InletShape<2>, ParticleSet<2>&);
-template std::optional<Inlet<3>> place_inlet<3>(const Case&, InletShape<3>, ParticleSet<3>&);
+template std::optional<Inlet<2>> place_inlet<2>(const Case&, InletShape<2>, Particles<2>&);
+template std::optional<Inlet<3>> place_inlet<3>(const Case&, InletShape<3>, Particles<3>&);
 
 }  // namespace sphcast

@@ -16,6 +16,6 @@ ShotProfile shot_profile_of(const Case& c, double gate_measure);
 
 // Builds the inlet from its shape and adds its particles; nullopt when the case has none.
 template <int D>
-std::optional<Inlet<D>> place_inlet(const Case& c, InletShape<D> shape, ParticleSet<D>& p);
+std::optional<Inlet<D>> place_inlet(const Case& c, InletShape<D> shape, Particles<D>& p);
 
 }  // namespace sphcast

@@ -250,12 +250,4 @@ WallPoints surface_wall_points(const SurfaceMesh& mesh, const SurfaceWallOptions
     return thin(walls, 0.5 * dp);
 }
 
-void add_wall_points(ParticleSet<3>& particles, const WallPoints& walls, real mass, real density) {
-    for (std::size_t i = 0; i < walls.size(); ++i) {
-        Vec<3> x, n;
-        for (int a = 0; a < 3; ++a) { x[a] = real(walls.position[i][a]); n[a] = real(walls.normal[i][a]); }
-        particles.add(Kind::wall, x, Vec<3>{}, mass, density, n, real(walls.depth[i]));
-    }
-}
-
 }  // namespace sphcast

@@ -9,7 +9,6 @@
 
 #include "sphcast/geometry/inlet_patch.hpp"
 #include "sphcast/geometry/surface_mesh.hpp"
-#include "sphcast/particles/particle_set.hpp"
 
 namespace sphcast {
 
@@ -32,6 +31,5 @@ struct WallPoints {
 // Deterministic: the same mesh and options give the same points in the same order.
 WallPoints surface_wall_points(const SurfaceMesh& mesh, const SurfaceWallOptions& options);
 
-void add_wall_points(ParticleSet<3>& particles, const WallPoints& walls, real mass, real density);
 
 }  // namespace sphcast

@@ -21,27 +21,38 @@ double lattice_wall_kernel_sum(const CubicSplineKernel<D>& kernel, double dp, in
 }
 
 template <int D>
-void equalise_wall_masses(ParticleSet<D>& p, std::size_t begin, std::size_t end, double dp, double rho0,
+void equalise_wall_masses(ParticleGroup& walls, std::size_t begin, std::size_t end, double dp, double rho0,
                           const CubicSplineKernel<D>& kernel, int rows) {
-    ParticleSet<D> walls;
-    for (std::size_t i = begin; i < end; ++i) walls.add(Kind::wall, p.position[i], Vec<D>{}, p.mass[i], p.density[i]);
+    // The walls [begin, end) on their own, sorted into cells; "index" maps them back.
+    ParticleGroup pts("walls");
+    pts.declare({"position", FieldType::f32, D, FieldRole::property, false, ""});
+    pts.declare({"index", FieldType::u32, 1, FieldRole::property, false, ""});
+    pts.resize(end - begin);
+    const VectorRef<D> from = vector_field<D>(walls, "position"), x = vector_field<D>(pts, "position");
+    std::uint32_t* index = integer_field<std::uint32_t>(pts, "index");
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+        x.set(k, from[begin + k]);
+        index[k] = std::uint32_t(begin + k);
+    }
     CellGrid<D> grid;
-    grid.build(walls, kernel.support(), Domain<D>{});  // sorts `walls`; ids map back to p
+    grid.build(pts, kernel.support(), Domain<D>{});
     std::vector<double> ideal(rows);
     for (int k = 0; k < rows; ++k) ideal[k] = lattice_wall_kernel_sum(kernel, dp, rows, k);
     const double lattice_mass = rho0 * std::pow(dp, D);
-    for (std::size_t w = 0; w < walls.size(); ++w) {
+    const float* depth = walls.scalar_data("wall_depth");
+    const ScalarRef mass = walls.scalar("mass");
+    for (std::size_t w = 0; w < pts.size(); ++w) {
         double sum = 0;
-        grid.for_each_neighbour(walls, w, [&](std::size_t, const Vec<D>&, real r2) { sum += kernel.value(std::sqrt(r2)); });
-        const std::size_t i = begin + walls.id[w];
-        const int layer = std::clamp(int(std::lround(p.wall_depth[i] / dp - 0.5)), 0, rows - 1);
-        p.mass[i] = real(lattice_mass * std::clamp(ideal[layer] / sum, 0.25, 2.0));
+        grid.for_each_neighbour(x, x[w], [&](std::size_t, const Vec<D>&, real r2) { sum += kernel.value(std::sqrt(r2)); });
+        const std::size_t i = index[w];
+        const int layer = std::clamp(int(std::lround(depth[i] / dp - 0.5)), 0, rows - 1);
+        mass[i] = real(lattice_mass * std::clamp(ideal[layer] / sum, 0.25, 2.0));
     }
 }
 
 template double lattice_wall_kernel_sum<2>(const CubicSplineKernel<2>&, double, int, int);
 template double lattice_wall_kernel_sum<3>(const CubicSplineKernel<3>&, double, int, int);
-template void equalise_wall_masses<2>(ParticleSet<2>&, std::size_t, std::size_t, double, double, const CubicSplineKernel<2>&, int);
-template void equalise_wall_masses<3>(ParticleSet<3>&, std::size_t, std::size_t, double, double, const CubicSplineKernel<3>&, int);
+template void equalise_wall_masses<2>(ParticleGroup&, std::size_t, std::size_t, double, double, const CubicSplineKernel<2>&, int);
+template void equalise_wall_masses<3>(ParticleGroup&, std::size_t, std::size_t, double, double, const CubicSplineKernel<3>&, int);
 
 }  // namespace sphcast

@@ -1,4 +1,4 @@
-#include "sphcast/output/colour_map.hpp"
+#include "sphcast/pictures/colour_map.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "sphcast/output/particle_pictures.hpp"
+#include "sphcast/pictures/particle_pictures.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -14,9 +14,14 @@ PictureField picture_field_of(const std::string& name) {
 
 namespace {
 
+// The value each melt particle is coloured by.
 template <int D>
-double field_value(const ParticleSet<D>& p, std::size_t i, PictureField field) {
-    return field == PictureField::pressure ? 1e-3 * p.pressure[i] : double(norm(p.velocity[i]));
+std::vector<double> field_values(const ParticleGroup& fluid, PictureField field) {
+    std::vector<double> v(fluid.size());
+    const float* pressure = fluid.scalar_data("pressure");
+    for (std::size_t i = 0; i < v.size(); ++i)
+        v[i] = field == PictureField::pressure ? 1e-3 * pressure[i] : double(norm(vector_at<D>(fluid, "velocity", i)));
+    return v;
 }
 
 const char* field_label(PictureField field) { return field == PictureField::pressure ? "pressure [kPa]" : "speed [m/s]"; }
@@ -31,21 +36,24 @@ Vec<D, double> as_double(const Vec<D>& x) {
 }  // namespace
 
 template <int D>
-PlotFrame particle_frame(const ParticleSet<D>& p, PictureField field, double dp,
+PlotFrame particle_frame(const Particles<D>& p, PictureField field, double dp,
                          const std::vector<std::vector<Vec<D, double>>>& outlines, const std::string& title,
                          const OrthoView& view) {
     PlotFrame f;
+    const std::vector<double> v = field_values<D>(p.fluid, field);
     if constexpr (D == 2) {
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (is_fluid(p.kind[i])) f.discs.push_back({p.position[i][0], p.position[i][1], field_value(p, i, field)});
-            else if (is_wall(p.kind[i])) f.walls.push_back({{p.position[i][0], p.position[i][1]}});
+        for (std::size_t i = 0; i < p.fluid.size(); ++i) {
+            const Vec<2> x = vector_at<2>(p.fluid, "position", i);
+            f.discs.push_back({x[0], x[1], v[i]});
+        }
+        for (std::size_t i = 0; i < p.wall.size(); ++i) {
+            const Vec<2> x = vector_at<2>(p.wall, "position", i);
+            f.walls.push_back({{x[0], x[1]}});
         }
         f.outlines = outlines;
     } else {
-        std::vector<Vec<3, double>> x;
-        std::vector<double> v;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (is_fluid(p.kind[i])) { x.push_back(as_double(p.position[i])); v.push_back(field_value(p, i, field)); }
+        std::vector<Vec<3, double>> x(p.fluid.size());
+        for (std::size_t i = 0; i < x.size(); ++i) x[i] = as_double(vector_at<3>(p.fluid, "position", i));
         f = projected_frame(view, x, v);
         f.outlines = project_polylines(view, outlines);
     }
@@ -82,9 +90,9 @@ GridImage fill_time_image(const OccupancyGrid<2>& grid, const std::vector<std::v
     return img;
 }
 
-template PlotFrame particle_frame<2>(const ParticleSet<2>&, PictureField, double, const std::vector<std::vector<Vec<2, double>>>&,
+template PlotFrame particle_frame<2>(const Particles<2>&, PictureField, double, const std::vector<std::vector<Vec<2, double>>>&,
                                      const std::string&, const OrthoView&);
-template PlotFrame particle_frame<3>(const ParticleSet<3>&, PictureField, double, const std::vector<std::vector<Vec<3, double>>>&,
+template PlotFrame particle_frame<3>(const Particles<3>&, PictureField, double, const std::vector<std::vector<Vec<3, double>>>&,
                                      const std::string&, const OrthoView&);
 
 }  // namespace sphcast

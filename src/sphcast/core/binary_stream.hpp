@@ -33,6 +33,8 @@ public:
         bytes_ += s;
     }
 
+    void bytes_from(const void* data, std::size_t n) { bytes_.append(static_cast<const char*>(data), n); }
+
     const std::string& bytes() const { return bytes_; }
 
 private:
@@ -59,6 +61,10 @@ public:
         std::vector<T> values(n);
         if (n > 0) std::memcpy(values.data(), take(n * sizeof(T)), n * sizeof(T));
         return values;
+    }
+
+    void bytes_into(void* data, std::size_t n) {
+        if (n > 0) std::memcpy(data, take(n), n);
     }
 
     std::string text() {

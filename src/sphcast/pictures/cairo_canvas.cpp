@@ -1,4 +1,4 @@
-#include "sphcast/output/cairo_canvas.hpp"
+#include "sphcast/pictures/cairo_canvas.hpp"
 
 #include <numbers>
 

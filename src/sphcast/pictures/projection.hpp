@@ -4,7 +4,7 @@
 #include <array>
 #include <vector>
 
-#include "sphcast/output/plot_frame.hpp"
+#include "sphcast/pictures/plot_frame.hpp"
 
 namespace sphcast {
 

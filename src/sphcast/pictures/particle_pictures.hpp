@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "sphcast/analysis/occupancy.hpp"
-#include "sphcast/output/plot_frame.hpp"
-#include "sphcast/output/projection.hpp"
-#include "sphcast/particles/particle_set.hpp"
+#include "sphcast/pictures/plot_frame.hpp"
+#include "sphcast/pictures/projection.hpp"
+#include "sphcast/core/particles.hpp"
 
 namespace sphcast {
 
@@ -18,7 +18,7 @@ PictureField picture_field_of(const std::string& name);  // "pressure" | "speed"
 // Fluid particles coloured by the field, wall particles grey, the die outlines on top; in
 // 3D seen along view.direction.
 template <int D>
-PlotFrame particle_frame(const ParticleSet<D>& p, PictureField field, double dp,
+PlotFrame particle_frame(const Particles<D>& p, PictureField field, double dp,
                          const std::vector<std::vector<Vec<D, double>>>& outlines, const std::string& title,
                          const OrthoView& view = {});
 

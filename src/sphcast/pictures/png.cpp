@@ -1,4 +1,4 @@
-#include "sphcast/output/png.hpp"
+#include "sphcast/pictures/png.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <numeric>
 
 #include "sphcast/output/atomic_file.hpp"
-#include "sphcast/output/cairo_canvas.hpp"
+#include "sphcast/pictures/cairo_canvas.hpp"
 
 namespace sphcast {
 

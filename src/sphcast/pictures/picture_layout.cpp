@@ -1,4 +1,4 @@
-#include "sphcast/output/picture_layout.hpp"
+#include "sphcast/pictures/picture_layout.hpp"
 
 #include <algorithm>
 #include <cmath>

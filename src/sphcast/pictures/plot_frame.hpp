@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sphcast/core/vec.hpp"
-#include "sphcast/output/colour_map.hpp"
+#include "sphcast/pictures/colour_map.hpp"
 
 namespace sphcast {
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "sphcast/output/picture_layout.hpp"
-#include "sphcast/output/plot_frame.hpp"
+#include "sphcast/pictures/picture_layout.hpp"
+#include "sphcast/pictures/plot_frame.hpp"
 
 namespace sphcast {
 

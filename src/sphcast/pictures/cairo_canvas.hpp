@@ -9,8 +9,8 @@
 
 #include <cairo.h>
 
-#include "sphcast/output/colour_map.hpp"
-#include "sphcast/output/picture_layout.hpp"
+#include "sphcast/pictures/colour_map.hpp"
+#include "sphcast/pictures/picture_layout.hpp"
 
 namespace sphcast {
 

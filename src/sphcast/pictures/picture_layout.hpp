@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "sphcast/output/plot_frame.hpp"
+#include "sphcast/pictures/plot_frame.hpp"
 
 namespace sphcast {
 

@@ -1,4 +1,4 @@
-#include "sphcast/output/projection.hpp"
+#include "sphcast/pictures/projection.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,28 @@
+#pragma once
+// What a pass knows of one particle i and a neighbour j (or a pack of neighbours
+// j, j+1, ..., one per lane), as the loop layer hands it to a term's pair function.
+#include <cstddef>
+
+#include "sphcast/core/simd.hpp"
+#include "sphcast/core/vec.hpp"
+
+namespace sphcast {
+
+template <int D, class R>
+struct Pair {
+    std::size_t i = 0;  // the target particle, in its group
+    std::size_t j = 0;  // the neighbour in the first lane, in the source group
+    Mask<R> near{};     // lanes that hold a neighbour: within the support and not i itself
+    Vec<D, R> x_ij{};   // x_i - x_j, shifted to the nearest periodic image
+    R r2{}, r{};
+    R dw{};             // dW/dr / r of the pass's kernel, so grad_i W_ij = x_ij dw
+    R w{};              // W_ij, filled when a term of the pass asks for it
+
+    Vec<D, R> grad_w() const { return x_ij * dw; }
+
+    // The neighbours' value of a source field (a ScalarRef, VectorRef or TensorRef).
+    template <class Ref>
+    auto of(const Ref& field) const { return field.template load<R>(j); }
+};
+
+}  // namespace sphcast

@@ -1,0 +1,91 @@
+#pragma once
+// The particle fields of the weakly compressible flow (Eqs. 5-21), declared once per group,
+// and FlowView: one group's fields as the terms read and write them. A group that lacks a
+// field (walls have no density rate) leaves that reference empty.
+#include <cstdint>
+
+#include "sphcast/core/particles.hpp"
+
+namespace sphcast {
+
+// What decides which fields exist: resolved once from the case.
+struct FlowFieldOptions {
+    bool viscous = true;  // strain rates for the viscous term of Eq. 6
+    bool xsph = true;     // the XSPH velocity of Eq. 21
+    bool no_slip = true;  // walls carry an extrapolated velocity and strain rate
+};
+
+template <int D>
+void declare_flow_fields(Particles<D>& p, const FlowFieldOptions& o) {
+    const auto vec = D;
+    const int tensor = sym_size<D>;
+    auto common = [&](ParticleGroup& g, FieldRole motion) {
+        g.declare({"position", FieldType::f32, vec, motion, true, ""});
+        g.declare({"mass", FieldType::f32, 1, FieldRole::property, true, ""});
+        g.declare({"id", FieldType::u32, 1, FieldRole::property, true, ""});
+        g.declare({"pressure", FieldType::f32, 1, FieldRole::derived, true, ""});
+    };
+    // The melt: leapfrog state (Eqs. 10-12) of velocity and density, moved by its velocity.
+    common(p.fluid, FieldRole::state);
+    p.fluid.declare_integrated("velocity", vec, "acceleration", true);
+    p.fluid.declare_integrated("density", 1, "density_rate", true);
+    if (o.xsph) p.fluid.declare({"xsph_velocity", FieldType::f32, vec, FieldRole::derived, false, ""});
+    if (o.viscous) p.fluid.declare({"strain_rate", FieldType::f32, tensor, FieldRole::derived, false, ""});
+    // The inlet set: placed and moved by the inlet; its density and pressure are the fluid's
+    // extrapolated to it (physics/wall_pressure.hpp) and pass to the fluid rows it spawns.
+    common(p.inlet, FieldRole::state);
+    p.inlet.declare({"velocity", FieldType::f32, vec, FieldRole::state, true, ""});
+    p.inlet.declare({"density", FieldType::f32, 1, FieldRole::property, true, ""});
+    // 1 on the control row, which also pushes with Eq. 9 and becomes the next fluid row; 0 on
+    // the virtual rows behind it.
+    p.inlet.declare({"control_row", FieldType::f32, 1, FieldRole::property, false, ""});
+    if (o.viscous) p.inlet.declare({"strain_rate", FieldType::f32, tensor, FieldRole::derived, false, ""});
+    // The walls: at rest; the no-slip velocity is a field extrapolated from the fluid.
+    common(p.wall, FieldRole::property);
+    p.wall.declare({"velocity", FieldType::f32, vec, FieldRole::derived, true, ""});
+    p.wall.declare({"density", FieldType::f32, 1, FieldRole::property, true, ""});
+    p.wall.declare({"wall_normal", FieldType::f32, vec, FieldRole::property, false, ""});
+    p.wall.declare({"wall_depth", FieldType::f32, 1, FieldRole::property, false, ""});
+    if (o.no_slip) p.wall.declare({"sees_fluid", FieldType::f32, 1, FieldRole::derived, false, ""});
+    if (o.no_slip && o.viscous) p.wall.declare({"strain_rate", FieldType::f32, tensor, FieldRole::derived, false, ""});
+}
+
+template <int D>
+struct FlowView {
+    std::size_t size = 0;
+    VectorRef<D> position, velocity;
+    ScalarRef density, pressure, mass;
+    TensorRef<D> strain_rate;
+    // fluid only
+    VectorRef<D> acceleration, xsph_velocity;
+    ScalarRef density_rate;
+    // walls only
+    VectorRef<D> wall_normal;
+    ScalarRef wall_depth, sees_fluid;
+    // inlet only
+    ScalarRef control_row;
+};
+
+template <int D>
+FlowView<D> flow_view(ParticleGroup& g) {
+    FlowView<D> v;
+    v.size = g.size();
+    auto vec = [&](const char* name, VectorRef<D>& r) { if (g.has(name)) r = vector_field<D>(g, name); };
+    auto sca = [&](const char* name, ScalarRef& r) { if (g.has(name)) r = g.scalar(name); };
+    vec("position", v.position);
+    vec("velocity", v.velocity);
+    sca("density", v.density);
+    sca("pressure", v.pressure);
+    sca("mass", v.mass);
+    if (g.has("strain_rate")) v.strain_rate = tensor_field<D>(g, "strain_rate");
+    vec("acceleration", v.acceleration);
+    vec("xsph_velocity", v.xsph_velocity);
+    sca("density_rate", v.density_rate);
+    vec("wall_normal", v.wall_normal);
+    sca("wall_depth", v.wall_depth);
+    sca("sees_fluid", v.sees_fluid);
+    sca("control_row", v.control_row);
+    return v;
+}
+
+}  // namespace sphcast

@@ -1,0 +1,105 @@
+#include "sphcast/run/run_outputs.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "sphcast/analysis/hydrostatic.hpp"
+#include "sphcast/pictures/particle_pictures.hpp"
+#include "sphcast/pictures/png.hpp"
+#include "sphcast/output/vtu.hpp"
+#include "sphcast/setup/solver_config.hpp"
+
+namespace sphcast {
+namespace {
+
+std::vector<std::string> series_columns(const Case& c) {
+    std::vector<std::string> cols{"time", "dt", "step", "particles", "fluid_particles", "total_mass",
+                                  "kinetic_energy", "potential_energy", "total_energy", "max_density_deviation",
+                                  "max_speed"};
+    if (c.inlet.active()) for (const char* k : {"injected_mass", "outflow_mass", "fluid_mass_balance"}) cols.push_back(k);
+    if (!c.geometry_file.file.empty() && c.fill.enabled) cols.push_back("fill_fraction");
+    return cols;
+}
+
+template <int D>
+Vec<D, double> gravity_of(const Case& c) {
+    Vec<D, double> g;
+    for (int a = 0; a < D; ++a) g[a] = c.gravity[a];
+    return g;
+}
+
+}  // namespace
+
+template <int D>
+RunOutputs<D>::RunOutputs(const Case& c, const std::filesystem::path& dir, bool write_files,
+                          const std::optional<Cavity<D>>& cavity)
+    : c_(c), config_(solver_config_of(c)), dir_(dir), write_files_(write_files), cavity_(cavity), series_(series_columns(c)) {}
+
+template <int D>
+void RunOutputs<D>::write(const Simulation<D>& sim, FillMonitor<D>* fill) {
+    const Particles<D>& p = sim.particles();
+    const FieldStats<D> s = field_stats<D>(p.fluid, c_.density, gravity_of<D>(c_));
+    const double k = mass_scale();  // 2D runs hold masses per unit thickness
+    std::vector<double> row{sim.time(), sim.last_dt(), double(sim.steps()), double(p.size()), double(s.fluid_count),
+                            k * s.total_mass, k * s.kinetic_energy, k * s.potential_energy,
+                            k * (s.kinetic_energy + s.potential_energy), sim.density_deviation(), s.max_speed};
+    if (sim.inlet()) {
+        const double injected = sim.inlet()->injected_mass();
+        row.insert(row.end(), {k * injected, k * sim.outflow_mass(), k * (injected - s.total_mass - sim.outflow_mass())});
+    }
+    double fill_fraction = -1;
+    if (fill) {
+        fill->maybe_sample(sim.time(), p, true);
+        fill->record_voids(sim.time());
+        fill_fraction = fill->fill_fraction();
+        row.push_back(fill_fraction);
+    }
+    series_.add_row(row);
+    if (!write_files_) return;
+    series_.write(dir_ / "series.csv");
+    char name[64];
+    if (c_.write_png && cavity_) {
+        const std::string title = snapshot_title(sim.time(), fill_fraction);
+        const PlotFrame frame = particle_frame<D>(p, picture_field_of(c_.picture_field), c_.spacing, cavity_->outlines, title,
+                                                  ortho_view(c_.view_direction, c_.view_up));
+        std::snprintf(name, sizeof name, "pictures/frame_%06zu.png", snapshots_);
+        PictureOptions o;
+        o.width_px = c_.picture_width;
+        write_frame_png(dir_ / name, frame, o);
+        if (is_sheet_time(sim.time())) sheet_.push_back({p, title});
+    }
+    if (c_.write_vtu) {
+        std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", snapshots_);
+        write_vtu(dir_ / name, p, sim.time());
+        pvd_.add(sim.time(), name);
+        pvd_.write(dir_ / "particles.pvd");
+    }
+    ++snapshots_;
+}
+
+template <int D>
+bool RunOutputs<D>::is_sheet_time(double t) const {
+    const auto& times = c_.sheet_times.empty() ? c_.output_times : c_.sheet_times;
+    for (std::size_t i = 0; i < times.size() && i < 4; ++i)
+        if (std::abs(t - times[i]) <= 1e-9 * std::max(1.0, std::abs(t))) return true;
+    return false;
+}
+
+// The paper's four snapshot times side by side (its Table 1 and Fig. 4).
+template <int D>
+void RunOutputs<D>::write_sheet() const {
+    if (sheet_.empty() || !write_files_) return;
+    std::vector<PlotFrame> frames;
+    for (const SheetShot& shot : sheet_)
+        frames.push_back(particle_frame<D>(shot.particles, picture_field_of(c_.picture_field), c_.spacing, cavity_->outlines,
+                                           shot.title, ortho_view(c_.view_direction, c_.view_up)));
+    PictureOptions o;
+    o.width_px = c_.picture_width;
+    o.heading = c_.name + ": " + c_.picture_field;
+    write_sheet_png(dir_ / "snapshots.png", frames, 2, o);
+}
+
+template class RunOutputs<2>;
+template class RunOutputs<3>;
+
+}  // namespace sphcast

@@ -1,0 +1,69 @@
+#pragma once
+// What a run writes at each output time: a row of series.csv; with files, the VTU snapshot
+// indexed by particles.pvd and the picture; and the four sheet snapshots that make
+// snapshots.png at the end. Its history travels in the checkpoint, so a resumed run appends
+// to the same files.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sphcast/case/case.hpp"
+#include "sphcast/output/csv.hpp"
+#include "sphcast/output/pvd.hpp"
+#include "sphcast/run/fill_monitor.hpp"
+#include "sphcast/setup/case_setup.hpp"
+#include "sphcast/solver/simulation.hpp"
+
+namespace sphcast {
+
+template <int D>
+class RunOutputs {
+public:
+    // write_files false: the series is kept in memory only (tests, benchmarks).
+    RunOutputs(const Case& c, const std::filesystem::path& dir, bool write_files, const std::optional<Cavity<D>>& cavity);
+
+    // The snapshot of the state after the latest step (fill: the fill monitor, if any, which
+    // it samples and whose voids it records).
+    void write(const Simulation<D>& sim, FillMonitor<D>* fill);
+    // snapshots.png from the sheet's snapshots.
+    void write_sheet() const;
+
+    const CsvTable& series() const { return series_; }
+
+    template <class A>
+    void archive(A& a) {
+        archive_rows(a, series_);
+        a(pvd_);
+        std::uint64_t shots = sheet_.size();
+        a(shots);
+        if constexpr (A::loading) sheet_.assign(shots, SheetShot{make_particles<D>(config_), {}});
+        for (SheetShot& s : sheet_) {
+            s.particles.for_each_group([&](ParticleGroup& g) { a(g); });
+            a(s.title);
+        }
+        a(snapshots_);
+    }
+
+private:
+    // A sheet snapshot, kept as particles so that a resumed run can draw snapshots.png too.
+    struct SheetShot {
+        Particles<D> particles;
+        std::string title;
+    };
+
+    bool is_sheet_time(double t) const;
+    double mass_scale() const { return D == 2 ? c_.geometry_file.thickness : 1.0; }
+
+    const Case& c_;
+    SolverConfig config_;
+    std::filesystem::path dir_;
+    bool write_files_;
+    const std::optional<Cavity<D>>& cavity_;
+    CsvTable series_;
+    PvdIndex pvd_;
+    std::vector<SheetShot> sheet_;
+    std::size_t snapshots_ = 0;
+};
+
+}  // namespace sphcast

@@ -1,0 +1,72 @@
+#include "sphcast/run/run_summary.hpp"
+
+#include <algorithm>
+
+#include <omp.h>
+
+#include "sphcast/analysis/hydrostatic.hpp"
+#include "sphcast/output/json.hpp"
+#include "sphcast/output/memory.hpp"
+
+namespace sphcast {
+namespace {
+
+template <int D>
+void add_inlet_figures(const Case& c, const Simulation<D>& sim, Figures& f) {
+    const double k = D == 2 ? c.geometry_file.thickness : 1.0;  // 2D masses are per unit thickness
+    const Inlet<D>& in = *sim.inlet();
+    const Particles<D>& p = sim.particles();
+    Vec<D, double> g;
+    for (int a = 0; a < D; ++a) g[a] = c.gravity[a];
+    f["injected_mass"] = k * in.injected_mass();
+    f["fluid_mass"] = k * field_stats<D>(p.fluid, c.density, g).total_mass;
+    f["outflow_mass"] = k * sim.outflow_mass();
+    f["injected_particles"] = double(in.particles_spawned());
+    f["inlet_particles"] = double(p.inlet.size());
+    f["gate_velocity_end"] = in.profile().gate_velocity(sim.time());
+    // Volume flow against velocity x gate area: injected volume over the swept gate volume.
+    const double swept = in.profile().displacement(c.start_time, sim.time()) * in.shape().gate_measure;
+    f["inlet_flow_ratio"] = swept > 0 ? (in.injected_volume() + in.travel() * in.shape().gate_measure) / swept : 0.0;
+}
+
+}  // namespace
+
+template <int D>
+Figures run_figures(const Case& c, const Simulation<D>& sim, const RunClock& clock, const std::optional<Cavity<D>>& cavity,
+                    const FillMonitor<D>* fill, ValidationProbe<D>* probe) {
+    Figures f;
+    const Particles<D>& p = sim.particles();
+    f["steps"] = double(sim.steps());
+    f["end_time"] = sim.time();
+    f["wall_seconds"] = clock.wall_seconds;
+    f["particles"] = double(p.size());
+    f["fluid_particles"] = double(p.fluid.size());
+    f["wall_particles"] = double(p.wall.size());
+    f["particle_steps_per_second"] = clock.particle_steps / std::max(clock.wall_seconds, 1e-9);
+    f["bytes_per_particle"] = double(sim.bytes()) / double(std::max<std::size_t>(1, p.size()));
+    f["peak_memory_bytes"] = double(peak_resident_bytes());
+    f["max_density_deviation"] = sim.max_density_deviation();
+    f["particles_outside_walls"] = double(particles_outside_walls(c, p));
+    f["threads"] = omp_get_max_threads();
+    if (sim.inlet()) add_inlet_figures(c, sim, f);
+    if (fill) fill->add_figures(f);
+    if (cavity) f["particles_outside_cavity"] = double(cavity->fluid_outside(p));
+    if (probe) probe->finish(sim.time(), p, f);
+    return f;
+}
+
+void write_summary(const std::filesystem::path& path, const Case& c, const Figures& figures) {
+    JsonObject json;
+    for (const auto& [k, v] : figures) json.set(k, v);
+    JsonObject summary;
+    summary.set("case", c.name).set("source", c.source_file).set("dimension", c.dimension)
+           .set("version", std::string(SPHCAST_VERSION)).set("figures", json);
+    summary.write(path);
+}
+
+template Figures run_figures<2>(const Case&, const Simulation<2>&, const RunClock&, const std::optional<Cavity<2>>&,
+                                const FillMonitor<2>*, ValidationProbe<2>*);
+template Figures run_figures<3>(const Case&, const Simulation<3>&, const RunClock&, const std::optional<Cavity<3>>&,
+                                const FillMonitor<3>*, ValidationProbe<3>*);
+
+}  // namespace sphcast

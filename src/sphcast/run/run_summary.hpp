@@ -1,0 +1,32 @@
+#pragma once
+// The figures a run reports at its end (summary.json): counts, timings, memory, the density
+// deviation, leaks, the inlet's mass and flow figures, the fill figures and the validation's.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "sphcast/case/case.hpp"
+#include "sphcast/run/fill_monitor.hpp"
+#include "sphcast/run/validation_probe.hpp"
+#include "sphcast/setup/case_setup.hpp"
+#include "sphcast/solver/simulation.hpp"
+
+namespace sphcast {
+
+using Figures = std::map<std::string, double>;
+
+// Timing of the run, over all its resumed parts.
+struct RunClock {
+    double wall_seconds = 0;
+    double particle_steps = 0;  // sum over steps of the particles stepped
+};
+
+template <int D>
+Figures run_figures(const Case& c, const Simulation<D>& sim, const RunClock& clock, const std::optional<Cavity<D>>& cavity,
+                    const FillMonitor<D>* fill, ValidationProbe<D>* probe);
+
+// summary.json: the case's name, source and dimension, the version and the figures.
+void write_summary(const std::filesystem::path& path, const Case& c, const Figures& figures);
+
+}  // namespace sphcast

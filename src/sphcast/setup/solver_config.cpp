@@ -1,0 +1,30 @@
+#include "sphcast/setup/solver_config.hpp"
+
+namespace sphcast {
+
+SolverConfig solver_config_of(const Case& c) {
+    SolverConfig s;
+    s.kernel = KernelChoice::cubic_spline;
+    s.spacing = c.spacing;
+    s.h = double(real(c.h()));
+    s.rest_density = c.density;
+    s.sound_speed = c.c0();
+    s.gamma = c.gamma;
+    s.viscosity = c.viscosity;
+    s.artificial_viscosity = c.artificial_viscosity;
+    s.av_alpha = c.av_alpha;
+    s.av_beta = c.av_beta;
+    s.xsph_epsilon = c.xsph_epsilon;
+    s.mls = c.mls;
+    s.mls_interval = c.mls_interval;
+    s.no_slip = c.wall_slip == WallSlip::no_slip;
+    s.wall_pressure = c.wall_pressure;
+    s.lj = {real(c.lj_strength * c.max_velocity * c.max_velocity), real(c.lj_r0_ratio * c.spacing), c.lj_n1, c.lj_n2};
+    s.gravity = c.gravity;
+    s.time_step = {c.cfl_factor, c.force_factor, c.viscous_factor, c.max_dt};
+    for (const BoxSpec& b : c.outlets) s.outlets.push_back({b.min, b.max});
+    s.start_time = c.start_time;
+    return s;
+}
+
+}  // namespace sphcast

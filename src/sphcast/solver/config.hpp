@@ -1,0 +1,44 @@
+#pragma once
+// What the solver needs to know of a case, in the solver's own terms: filled once from the
+// case file by the set-up layer (setup/solver_config.cpp), so the solver core depends on
+// nothing but the standard library and OpenMP.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "sphcast/integrate/time_step.hpp"
+#include "sphcast/physics/lennard_jones.hpp"
+
+namespace sphcast {
+
+enum class KernelChoice { cubic_spline };
+
+struct OutletBox {
+    std::array<double, 3> min{}, max{};
+};
+
+struct SolverConfig {
+    KernelChoice kernel = KernelChoice::cubic_spline;
+    double spacing = 0;            // dp [m]
+    double h = 0;                  // smoothing length [m]
+    double rest_density = 1000;    // rho0, Eq. 8
+    double sound_speed = 10;       // c0, Eq. 8
+    double gamma = 7;              // Tait exponent, Eq. 8
+    double viscosity = 0;          // dynamic mu [Pa s], Eq. 6
+    bool artificial_viscosity = true;
+    double av_alpha = 0.1, av_beta = 0;   // Eq. 7
+    double xsph_epsilon = 0.3;     // Eq. 21 (0: off)
+    bool mls = true;               // Eqs. 16-20 every mls_interval steps
+    int mls_interval = 30;
+    bool no_slip = true;           // walls extrapolate the fluid velocity (physics/no_slip.hpp)
+    bool wall_pressure = true;     // walls carry the fluid's extrapolated pressure
+    LennardJonesWall lj;           // Eq. 9
+    std::array<double, 3> gravity{0, -9.81, 0};
+    TimeStepFactors time_step;     // Eq. 15
+    std::vector<OutletBox> outlets;  // fluid entering one leaves the run
+    double start_time = 0;
+
+    double kinematic_viscosity() const { return viscosity / rest_density; }
+};
+
+}  // namespace sphcast

@@ -1,0 +1,313 @@
+#pragma once
+// The scheme of He, Zhou, Cao & Chen (2011): weakly compressible SPH with the continuity
+// equation, the symmetric momentum equation with strain-rate viscosity and Monaghan's
+// artificial viscosity, Tait's equation of state, Lennard-Jones walls (which here also carry
+// the fluid's pressure and, for no-slip, its extrapolated velocity), XSPH and the MLS density
+// filter. The passes of a step, in order (rates()):
+//
+//   every mls_interval steps  MLS density of the melt               Eqs. 16-20
+//   per particle              Tait pressure of the melt             Eq. 8
+//   walls, inlet <- melt      extrapolated pressure                 (physics/wall_pressure.hpp)
+//   walls <- melt, walls      no-slip velocity                      (physics/no_slip.hpp)
+//   melt <- all               density rate, strain rate, pressure   Eqs. 5, 6, 7, 9, 21, 14
+//                             and artificial viscosity, walls' Eq. 9, XSPH, Courant limit
+//   walls, inlet <- all       strain rate (no-slip walls, inlet)    (for Eq. 6)
+//   melt <- all               viscous stress                        Eq. 6, then the force limit of Eq. 14
+//
+// Which terms act between which groups is written out in the constructor; the options
+// (artificial viscosity, XSPH, no-slip, wall pressure) are resolved there once, into
+// compile-time term lists, so no neighbour loop tests them.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+
+#include "sphcast/core/flags.hpp"
+#include "sphcast/exec/loops.hpp"
+#include "sphcast/integrate/time_step.hpp"
+#include "sphcast/physics/artificial_viscosity.hpp"
+#include "sphcast/physics/continuity.hpp"
+#include "sphcast/physics/equation_of_state.hpp"
+#include "sphcast/physics/flow_fields.hpp"
+#include "sphcast/physics/lennard_jones.hpp"
+#include "sphcast/physics/mls.hpp"
+#include "sphcast/physics/momentum.hpp"
+#include "sphcast/physics/no_slip.hpp"
+#include "sphcast/physics/strain_rate.hpp"
+#include "sphcast/physics/wall_pressure.hpp"
+#include "sphcast/physics/xsph.hpp"
+#include "sphcast/solver/scheme.hpp"
+
+namespace sphcast {
+
+template <int D, class Kernel>
+class PaperScheme final : public Scheme<D> {
+public:
+    // What the first fluid pass gathers for one particle i: its own values and the sums.
+    template <class R>
+    struct FluidSums {
+        Vec<D, R> v_i;
+        R rho_i, c_i, p_over_rho2_i;
+        R density_rate{};                       // Eq. 5
+        SymTensor<D, R> strain{};               // for Eq. 6
+        R divergence{};
+        Vec<D, R> acceleration{};               // Eqs. 6 (pressure), 7, 9
+        Vec<D, R> xsph{};                       // Eq. 21
+        R max_approach{};                       // max_j -phi_ij, Eq. 14
+    };
+    // The strain rate of a wall or inlet particle.
+    template <class R>
+    struct StrainSums {
+        Vec<D, R> v_i;
+        SymTensor<D, R> strain{};
+        R divergence{};
+    };
+    // The viscous part of Eq. 6 for a fluid particle.
+    template <class R>
+    struct ViscousSums {
+        R mu_over_rho2_i;
+        SymTensor<D, R> eps_i;
+        Vec<D, R> acceleration{};
+    };
+    template <class R>
+    struct ShepardSums {  // wall pressure
+        R sum{}, weight{};
+    };
+    template <class R>
+    struct NoSlipSums {
+        R depth;
+        Vec<D, R> normal;
+        Vec<D, R> sum{};
+        R weight{};
+    };
+
+    explicit PaperScheme(const SolverConfig& c)
+        : c_(c), kernel_(real(c.h)), eos_(real(c.rest_density), real(c.sound_speed), real(c.gamma)) {
+        for (int a = 0; a < D; ++a) gravity_[a] = real(c.gravity[a]);
+        const ArtificialViscosity av{real(c.h), real(c.av_alpha), real(c.av_beta), eos_};
+        const Xsph xsph{real(c.xsph_epsilon)};
+        const WallRepulsion walls{c.lj};
+        const InletRepulsion control{c.lj};
+        // Pass 1 for the melt: what acts from each group.
+        with_flags([&](auto use_av, auto use_xsph) {
+            constexpr bool with_av = decltype(use_av)::value, with_xsph = decltype(use_xsph)::value;
+            auto moving = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x, const CellGrid<D>& grid,
+                                    const FlowView<D>& j, bool self, const auto&... more) {
+                gather(s, i, x, kernel_, source(grid, j, self), Continuity{}, StrainRate{}, PressureGradient{},
+                       term_if<with_av>(av), term_if<with_xsph>(xsph), more...);
+            };
+            from_fluid_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
+                moving(s, i, x, nb_->fluid, fluid_, true);
+            };
+            from_inlet_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
+                moving(s, i, x, nb_->inlet, inlet_, false, control);
+            };
+        }, c.artificial_viscosity, c.xsph_epsilon > 0);
+        with_flags([&](auto use_wall_pressure, auto use_no_slip) {
+            constexpr bool pushes = decltype(use_wall_pressure)::value, shears = decltype(use_no_slip)::value;
+            from_wall_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
+                gather(s, i, x, kernel_, source(nb_->wall, wall_, false), walls,
+                       term_if<pushes>(ContinuityAgainstWalls{}), term_if<pushes>(PressureGradient{}),
+                       term_if<shears>(StrainRate{}));
+            };
+        }, c.wall_pressure, c.no_slip);
+    }
+
+    void declare_fields(Particles<D>& p) const override {
+        declare_flow_fields(p, FlowFieldOptions{viscous(), c_.xsph_epsilon > 0, c_.no_slip});
+    }
+
+    real support() const override { return kernel_.support(); }
+
+    StepLimits rates(Particles<D>& p, const Neighbours<D>& nb, std::size_t step) override {
+        nb_ = &nb;
+        fluid_ = flow_view<D>(p.fluid);
+        inlet_ = flow_view<D>(p.inlet);
+        wall_ = flow_view<D>(p.wall);
+        if (c_.mls && step > 0 && step % std::size_t(c_.mls_interval) == 0) mls_density_filter(p);  // Eqs. 16-20
+        tait_pressures();                                                                           // Eq. 8
+        if (c_.wall_pressure) wall_pressures();
+        if (c_.no_slip) no_slip_velocities();
+        StepLimits limits;
+        limits.courant = fluid_rates();                                                   // Eqs. 5-7, 9, 21
+        if (viscous()) {
+            boundary_strain_rates();
+            viscous_rates();                                                              // Eq. 6
+        }
+        limits.force = force_limit();                                                     // Eq. 14
+        return limits;
+    }
+
+private:
+    bool viscous() const { return c_.viscosity > 0; }
+
+    Source<D, CellGrid<D>, FlowView<D>> source(const CellGrid<D>& grid, const FlowView<D>& v, bool self) const {
+        return {grid, v.position, v, self};
+    }
+
+    bool near_fluid(const std::vector<char>& cells, const CellGrid<D>& grid, const FlowView<D>& v, std::size_t i) const {
+        return cells[grid.cell_of(v.position[i])] != 0;
+    }
+
+    void tait_pressures() {
+        const FlowView<D>& f = fluid_;
+        for_each_particle(f.size, [&](std::size_t i) { f.pressure[i] = eos_.tait_pressure(f.density[i]); });
+    }
+
+    // Walls and inlet particles with fluid within reach take its pressure.
+    void wall_pressures() {
+        const ExtrapolatedPressure<D> term{gravity_};
+        auto extrapolate = [&](const FlowView<D>& g, const std::vector<char>& near, const CellGrid<D>& grid) {
+            for_each_particle_balanced(g.size, [&](std::size_t i) {
+                ShepardSums<Pack> s;
+                if (near_fluid(near, grid, g, i)) gather(s, i, g.position[i], kernel_, source(nb_->fluid, fluid_, false), term);
+                const auto [pressure, density] = ExtrapolatedPressure<D>::finish(s.sum, s.weight, eos_);
+                g.pressure[i] = pressure;
+                g.density[i] = density;
+            });
+        };
+        extrapolate(wall_, nb_->wall_near_fluid, nb_->wall);
+        extrapolate(inlet_, nb_->inlet_near_fluid, nb_->inlet);
+    }
+
+    void no_slip_velocities() {
+        const FlowView<D>& w = wall_;
+        const NoSlipFromFluid from_fluid{real(0.5) * c_.lj.r0};
+        auto start = [&](std::size_t i) {
+            NoSlipSums<Pack> s;
+            s.depth = w.wall_depth[i];
+            s.normal = broadcast<Pack>(w.wall_normal[i]);
+            return s;
+        };
+        auto finish = [&](const NoSlipSums<Pack>& s, std::size_t i) {
+            const real weight = total(s.weight);
+            Vec<D> v{};
+            if (weight > 0)
+                for (int a = 0; a < D; ++a) v[a] = total(s.sum[a]) / weight;
+            w.velocity.set(i, v);
+            return weight > 0;
+        };
+        for_each_particle_balanced(w.size, [&](std::size_t i) {
+            const bool near = near_fluid(nb_->wall_near_fluid, nb_->wall, w, i);
+            if (w.wall_depth[i] <= 0 || !near) {  // on the surface, or no fluid in reach
+                w.velocity.set(i, Vec<D>{});
+                w.sees_fluid[i] = near;
+                return;
+            }
+            NoSlipSums<Pack> s = start(i);
+            gather(s, i, w.position[i], kernel_, source(nb_->fluid, fluid_, false), from_fluid);
+            w.sees_fluid[i] = finish(s, i);
+        });
+        // Only walls that a fluid-seeing wall can reach matter (for that wall's strain rate).
+        std::vector<char> seeing(w.size);
+        for (std::size_t i = 0; i < w.size; ++i) seeing[i] = w.sees_fluid[i] > 0 && w.wall_depth[i] > 0;
+        const std::vector<char> near_seeing = nb_->wall.dilate(nb_->wall.cells_holding(seeing));
+        for_each_particle_balanced(w.size, [&](std::size_t i) {
+            if (w.sees_fluid[i] > 0 || w.wall_depth[i] <= 0) return;
+            if (!near_seeing[nb_->wall.cell_of(w.position[i])]) return;  // already at rest
+            NoSlipSums<Pack> s = start(i);
+            gather(s, i, w.position[i], kernel_, source(nb_->wall, wall_, true), NoSlipFromWalls{});
+            finish(s, i);
+        });
+    }
+
+    // Pass 1 over the melt; returns the smallest Courant limit of Eq. 14.
+    double fluid_rates() {
+        const FlowView<D>& f = fluid_;
+        const bool av = c_.artificial_viscosity;
+        const double alpha = av ? c_.av_alpha : 0, beta = av ? c_.av_beta : 0;
+        return min_over_particles(f.size, [&](std::size_t i) {
+            FluidSums<Pack> s;
+            const real rho = f.density[i];
+            s.v_i = broadcast<Pack>(f.velocity[i]);
+            s.rho_i = rho;
+            s.c_i = eos_.sound_speed(rho);
+            s.p_over_rho2_i = f.pressure[i] / (rho * rho);
+            const Vec<D> x = f.position[i];
+            from_fluid_(s, i, x);
+            from_inlet_(s, i, x);
+            from_wall_(s, i, x);
+            f.density_rate[i] = total(s.density_rate);
+            if (f.strain_rate.c[0]) f.strain_rate.set(i, StrainRate::finish<D>(s.strain, s.divergence));
+            Vec<D> acc = gravity_;
+            for (int a = 0; a < D; ++a) acc[a] += total(s.acceleration[a]);
+            f.acceleration.set(i, acc);
+            if (f.xsph_velocity.c[0]) {
+                Vec<D> xs;
+                for (int a = 0; a < D; ++a) xs[a] = total(s.xsph[a]);
+                f.xsph_velocity.set(i, xs);
+            }
+            return courant_time_step(kernel_.h, eos_.sound_speed(rho), alpha, beta, largest(s.max_approach));
+        });
+    }
+
+    // Strain rates of the no-slip walls that see fluid and of the inlet particles near it.
+    void boundary_strain_rates() {
+        auto strain = [&](const FlowView<D>& g, std::size_t i) {
+            StrainSums<Pack> s;
+            s.v_i = broadcast<Pack>(g.velocity[i]);
+            const Vec<D> x = g.position[i];
+            gather(s, i, x, kernel_, source(nb_->fluid, fluid_, false), StrainRate{});
+            gather(s, i, x, kernel_, source(nb_->inlet, inlet_, &g == &inlet_), StrainRate{});
+            if (c_.no_slip) gather(s, i, x, kernel_, source(nb_->wall, wall_, &g == &wall_), StrainRate{});
+            g.strain_rate.set(i, StrainRate::finish<D>(s.strain, s.divergence));
+        };
+        if (c_.no_slip)
+            for_each_particle_balanced(wall_.size, [&](std::size_t i) { if (wall_.sees_fluid[i] > 0) strain(wall_, i); });
+        for_each_particle_balanced(inlet_.size, [&](std::size_t i) {
+            if (near_fluid(nb_->inlet_near_fluid, nb_->inlet, inlet_, i)) strain(inlet_, i);
+        });
+    }
+
+    // Pass 2 over the melt: the viscous part of Eq. 6, which reads the neighbours' strain rates.
+    void viscous_rates() {
+        const FlowView<D>& f = fluid_;
+        const ViscousStress term{real(c_.viscosity)};
+        const real mu = real(c_.viscosity);
+        for_each_particle_balanced(f.size, [&](std::size_t i) {
+            ViscousSums<Pack> s;
+            const real rho = f.density[i];
+            s.mu_over_rho2_i = mu / (rho * rho);
+            const SymTensor<D> eps = f.strain_rate[i];
+            for (int k = 0; k < sym_size<D>; ++k) s.eps_i.c[k] = eps.c[k];
+            const Vec<D> x = f.position[i];
+            gather(s, i, x, kernel_, source(nb_->fluid, fluid_, true), term);
+            gather(s, i, x, kernel_, source(nb_->inlet, inlet_, false), term);
+            if (c_.no_slip) gather(s, i, x, kernel_, source(nb_->wall, wall_, false), term);
+            Vec<D> acc = f.acceleration[i];
+            for (int a = 0; a < D; ++a) acc[a] += total(s.acceleration[a]);
+            f.acceleration.set(i, acc);
+        });
+    }
+
+    double force_limit() const {
+        const FlowView<D>& f = fluid_;
+        return min_over_particles(f.size, [&](std::size_t i) { return force_time_step(kernel_.h, norm(f.acceleration[i])); });
+    }
+
+    // Eqs. 16-20: the MLS density replaces the density at t; the half-step density is shifted by
+    // the same amount so the leapfrog goes on from the filtered field.
+    void mls_density_filter(Particles<D>& p) {
+        const FlowView<D>& f = fluid_;
+        std::vector<real> filtered(f.size);
+        for_each_particle_balanced(f.size, [&](std::size_t i) {
+            filtered[i] = mls_density<D>(i, f.position[i], kernel_, source(nb_->fluid, fluid_, false),
+                                         source(nb_->inlet, inlet_, false));
+        });
+        ScalarRef half = p.fluid.scalar("density_half");
+        for_each_particle(f.size, [&](std::size_t i) {
+            half[i] += filtered[i] - f.density[i];
+            f.density[i] = filtered[i];
+        });
+    }
+
+    SolverConfig c_;
+    Kernel kernel_;
+    TaitEquationOfState eos_;
+    Vec<D> gravity_{};
+    const Neighbours<D>* nb_ = nullptr;
+    FlowView<D> fluid_, inlet_, wall_;
+    std::function<void(FluidSums<Pack>&, std::size_t, const Vec<D>&)> from_fluid_, from_inlet_, from_wall_;
+};
+
+}  // namespace sphcast

@@ -1,0 +1,100 @@
+#pragma once
+// One SPH run in memory: owns the particles and advances them step by step.
+//
+// A step (step()):
+//   sort the melt and the inlet set into cells           Sec. 4.2 (walls were sorted once)
+//   the scheme's passes: every rate at time t             solver/paper_scheme.hpp
+//   the time step from their limits                       Eqs. 14-15
+//   leapfrog: kick, drift (with XSPH), predict            Eqs. 10-12, 21
+//   the inlet moves and spawns rows                       Sec. 4.1.2
+//   outlets take out the melt that left
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sphcast/core/particles.hpp"
+#include "sphcast/inlet/inlet.hpp"
+#include "sphcast/neighbours/cell_grid.hpp"
+#include "sphcast/solver/config.hpp"
+#include "sphcast/solver/scheme.hpp"
+
+namespace sphcast {
+
+// The groups of a run with every field its scheme declares, and no particles yet.
+template <int D>
+Particles<D> make_particles(const SolverConfig& c);
+
+template <int D>
+class Simulation {
+public:
+    Simulation(const SolverConfig& c, Particles<D> particles, const Domain<D>& domain,
+               std::optional<Inlet<D>> inlet = std::nullopt);
+
+    // Advances by one time step, never past t_limit (so outputs land on their times).
+    void step(double t_limit);
+
+    double time() const { return time_; }
+    double last_dt() const { return dt_prev_; }
+    std::size_t steps() const { return steps_; }
+    // Largest |rho/rho0 - 1| over fluid particles, at the last step and over the whole run.
+    double density_deviation() const { return density_deviation_; }
+    double max_density_deviation() const { return max_density_deviation_; }
+
+    const Particles<D>& particles() const { return p_; }
+    Particles<D>& particles() { return p_; }
+    const SolverConfig& config() const { return c_; }
+    const Neighbours<D>& neighbours() const { return nb_; }
+    const std::optional<Inlet<D>>& inlet() const { return inlet_; }
+    // Fluid that left through the outlets; per unit thickness in 2D.
+    double outflow_mass() const { return outflow_mass_; }
+    std::size_t outflow_particles() const { return outflow_particles_; }
+    // Bytes held by the particle fields and the neighbour search.
+    std::size_t bytes() const {
+        return p_.bytes() + nb_.fluid.bytes() + nb_.inlet.bytes() + nb_.wall.bytes() + nb_.wall_near_fluid.capacity() +
+               nb_.inlet_near_fluid.capacity();
+    }
+
+    // The whole state after a step: particles in their current order, the clock, the density
+    // figures, the outflow and the inlet. Loading it into a Simulation built from the same case
+    // continues bit for bit like the run that saved it.
+    template <class A>
+    void archive(A& a) {
+        for (ParticleGroup* g : {&p_.fluid, &p_.inlet, &p_.wall}) a(*g);
+        a(p_.next_id);
+        a(time_);
+        a(dt_prev_);
+        a(steps_);
+        a(density_deviation_);
+        a(max_density_deviation_);
+        a(outflow_mass_);
+        a(outflow_particles_);
+        std::uint8_t has_inlet = inlet_.has_value();
+        a(has_inlet);
+        if constexpr (A::loading)
+            if (bool(has_inlet) != inlet_.has_value()) a.fail("the saved run and this case differ in having an inlet");
+        if (inlet_) a(*inlet_);
+        if constexpr (A::loading) sort_walls();
+    }
+
+private:
+    void sort_walls();
+    void remove_outflow();
+    double measure_density_deviation() const;
+
+    SolverConfig c_;
+    std::unique_ptr<Scheme<D>> scheme_;
+    Domain<D> domain_;
+    Particles<D> p_;
+    Neighbours<D> nb_;
+    std::optional<Inlet<D>> inlet_;
+    double outflow_mass_ = 0;
+    std::size_t outflow_particles_ = 0;
+    double time_ = 0;
+    double dt_prev_ = 0;
+    std::size_t steps_ = 0;
+    double density_deviation_ = 0;
+    double max_density_deviation_ = 0;
+};
+
+}  // namespace sphcast
