@@ -19,6 +19,7 @@ decltype(auto) with_flags(F&& f, bool first, B... rest) {
 
 // A term left out of a pass.
 struct NoTerm {
+    static constexpr unsigned reads = 0;
     template <class... A> void pair(A&&...) const {}
 };
 

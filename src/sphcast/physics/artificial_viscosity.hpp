@@ -23,6 +23,7 @@ R monaghan_artificial_viscosity(R phi_ij, R c_mean, R rho_mean, real alpha, real
 // c_i (s.v_i, s.rho_i, s.c_i), v_j, rho_j, m_j; adds to s.acceleration and keeps the largest
 // -phi_ij in s.max_approach for the Courant limit of Eq. 14.
 struct ArtificialViscosity {
+    static constexpr unsigned reads = reads_velocity | reads_density | reads_mass;
     real h = 0, alpha = 0, beta = 0;
     TaitEquationOfState eos;
 

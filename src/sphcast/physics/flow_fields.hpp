@@ -50,6 +50,19 @@ void declare_flow_fields(Particles<D>& p, const FlowFieldOptions& o) {
     if (o.no_slip && o.viscous) p.wall.declare({"strain_rate", FieldType::f32, tensor, FieldRole::derived, false, ""});
 }
 
+// The source fields a term reads of its neighbours, as bits: the loop layer copies exactly
+// these of each neighbour into its staging buffers (exec/loops.hpp).
+enum FlowRead : unsigned {
+    reads_velocity = 1u << 0,
+    reads_density = 1u << 1,
+    reads_pressure = 1u << 2,
+    reads_mass = 1u << 3,
+    reads_strain_rate = 1u << 4,
+    reads_wall_depth = 1u << 5,
+    reads_sees_fluid = 1u << 6,
+    reads_control_row = 1u << 7,
+};
+
 template <int D>
 struct FlowView {
     std::size_t size = 0;
@@ -64,6 +77,29 @@ struct FlowView {
     ScalarRef wall_depth, sees_fluid;
     // inlet only
     ScalarRef control_row;
+
+    // Calls f(column) for each float column that `reads` names, in a fixed order; f takes the
+    // column pointer by reference (to read it, or to point it at a staged copy). The loop
+    // layer stages exactly these columns of each neighbour (exec/loops.hpp).
+    template <class F>
+    void for_each_column(unsigned reads, F&& f) {
+        if (reads & reads_velocity) for (int a = 0; a < D; ++a) f(velocity.c[a]);
+        if (reads & reads_density) f(density.v);
+        if (reads & reads_pressure) f(pressure.v);
+        if (reads & reads_mass) f(mass.v);
+        if (reads & reads_strain_rate) for (int k = 0; k < sym_size<D>; ++k) f(strain_rate.c[k]);
+        if (reads & reads_wall_depth) f(wall_depth.v);
+        if (reads & reads_sees_fluid) f(sees_fluid.v);
+        if (reads & reads_control_row) f(control_row.v);
+    }
+    static constexpr int columns(unsigned reads) {
+        int n = 0;
+        if (reads & reads_velocity) n += D;
+        if (reads & reads_strain_rate) n += sym_size<D>;
+        for (unsigned bit : {reads_density, reads_pressure, reads_mass, reads_wall_depth, reads_sees_fluid, reads_control_row})
+            n += (reads & bit) ? 1 : 0;
+        return n;
+    }
 };
 
 template <int D>

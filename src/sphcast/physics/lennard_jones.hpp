@@ -31,6 +31,7 @@ Vec<D, R> lennard_jones_wall_force(const LennardJonesWall& lj, const Vec<D, R>& 
 
 // Eq. 9 from every wall particle. Adds to s.acceleration.
 struct WallRepulsion {
+    static constexpr unsigned reads = 0;
     LennardJonesWall lj;
 
     template <int D, class R, class S>
@@ -41,6 +42,7 @@ struct WallRepulsion {
 
 // Eq. 9 from the inlet's control row only (Sec. 4.1.2): it stops the fluid flowing back.
 struct InletRepulsion {
+    static constexpr unsigned reads = reads_control_row;
     LennardJonesWall lj;
 
     template <int D, class R, class S>

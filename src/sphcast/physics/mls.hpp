@@ -43,6 +43,7 @@ bool solve_moment_system(std::array<std::array<double, N>, N> A, std::array<doub
 // Eqs. 19-20: A += V_j W_ij Abar_ij, with the offsets scaled by 1/h to keep A well scaled.
 struct MlsMoments {
     static constexpr bool needs_w = true;
+    static constexpr unsigned reads = reads_mass | reads_density;
     real inv_h = 1;
 
     template <int D, class R, class S>
@@ -61,6 +62,7 @@ struct MlsMoments {
 template <int D>
 struct MlsDensity {
     static constexpr bool needs_w = true;
+    static constexpr unsigned reads = reads_mass;
     real inv_h = 1;
     std::array<real, D + 1> beta{};  // Eq. 18
 

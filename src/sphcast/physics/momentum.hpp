@@ -28,6 +28,7 @@ Vec<D, R> viscous_acceleration(R m_j, R mu_over_rho2_i, const SymTensor<D, R>& e
 // extrapolated pressure. Reads p_i / rho_i^2 (s.p_over_rho2_i), p_j, rho_j, m_j; adds to
 // s.acceleration.
 struct PressureGradient {
+    static constexpr unsigned reads = reads_density | reads_pressure | reads_mass;
     template <int D, class R, class S>
     void pair(S& s, const Pair<D, R>& p, const FlowView<D>& j) const {
         const R rho_j = p.of(j.density);
@@ -39,6 +40,7 @@ struct PressureGradient {
 // Eq. 6, viscous part, with one dynamic viscosity mu for the melt. Reads mu / rho_i^2 and
 // eps_i (s.mu_over_rho2_i, s.eps_i), rho_j, m_j and eps_j; adds to s.acceleration.
 struct ViscousStress {
+    static constexpr unsigned reads = reads_density | reads_mass | reads_strain_rate;
     real mu = 0;
 
     template <int D, class R, class S>

@@ -21,6 +21,7 @@ namespace sphcast {
 // pressed against the wall does not give an unbounded ratio d_w / d_j.
 struct NoSlipFromFluid {
     static constexpr bool needs_w = true;
+    static constexpr unsigned reads = reads_velocity;
     real min_distance = 0;
 
     template <int D, class R, class S>
@@ -36,6 +37,7 @@ struct NoSlipFromFluid {
 // d_w / d_k continues the same straight profile.
 struct NoSlipFromWalls {
     static constexpr bool needs_w = true;
+    static constexpr unsigned reads = reads_velocity | reads_wall_depth | reads_sees_fluid;
 
     template <int D, class R, class S>
     void pair(S& s, const Pair<D, R>& p, const FlowView<D>& k) const {

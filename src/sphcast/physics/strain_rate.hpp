@@ -25,6 +25,7 @@ SymTensor<D> strain_rate_finish(SymTensor<D> eps, real divergence) {
 
 // Reads v_i (s.v_i), v_j, m_j and rho_j; adds to s.strain and s.divergence.
 struct StrainRate {
+    static constexpr unsigned reads = reads_velocity | reads_mass | reads_density;
     template <int D, class R, class S>
     void pair(S& s, const Pair<D, R>& p, const FlowView<D>& j) const {
         strain_rate_accumulate<D>(p.near, s.strain, s.divergence, p.of(j.mass) / p.of(j.density),

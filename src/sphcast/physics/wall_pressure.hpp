@@ -17,6 +17,7 @@ namespace sphcast {
 template <int D>
 struct ExtrapolatedPressure {
     static constexpr bool needs_w = true;
+    static constexpr unsigned reads = reads_pressure | reads_density;
     Vec<D> gravity{};
 
     template <class R, class S>

@@ -17,6 +17,7 @@ Vec<D, R> xsph_correction(real epsilon, R m_j, R rho_mean, const Vec<D, R>& v_ji
 // W_ij; adds to s.xsph.
 struct Xsph {
     static constexpr bool needs_w = true;
+    static constexpr unsigned reads = reads_velocity | reads_density | reads_mass;
     real epsilon = 0;
 
     template <int D, class R, class S>

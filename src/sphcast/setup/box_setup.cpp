@@ -5,6 +5,7 @@
 
 #include "sphcast/core/error.hpp"
 #include "sphcast/physics/equation_of_state.hpp"
+#include "sphcast/setup/memory_check.hpp"
 #include "sphcast/setup/particle_writer.hpp"
 #include "sphcast/setup/solver_config.hpp"
 #include "sphcast/solver/simulation.hpp"
@@ -55,17 +56,59 @@ void for_each_index(const std::array<int, D>& lo, const std::array<int, D>& hi, 
     }
 }
 
+// The lattice index range [lo, hi] of a wall box along each axis: the box's own nodes and, behind
+// each closed face, rows - 1 more.
 template <int D>
-void add_wall_box(Particles<D>& p, const WallBoxSpec& box, const Case& c, int rows, real mass) {
+void wall_box_lattice(const WallBoxSpec& box, const Case& c, int rows, std::array<AxisLattice, D>& lat, std::array<int, D>& lo,
+                      std::array<int, D>& hi) {
     const int behind = rows - 1;
-    std::array<AxisLattice, D> lat;
-    std::array<int, D> lo{}, hi{};
     for (int a = 0; a < D; ++a) {
         lat[a] = lattice_along(box.min[a], box.max[a], c.spacing, a, "wall box");
         const bool periodic = c.periodic[a];
         lo[a] = periodic ? 0 : (face_open(box, a, -1) ? 0 : -behind);
         hi[a] = periodic ? lat[a].n - 1 : lat[a].n + (face_open(box, a, +1) ? 0 : behind);
     }
+}
+
+// Particles the boxes of a case make (the fluid before the nodes on walls are dropped),
+// counted from the lattices without visiting them: a case too large for memory is refused
+// at once.
+template <int D>
+ParticleEstimate box_particle_estimate(const Case& c, int rows, ParticleBytes per) {
+    ParticleEstimate e;
+    e.per = per;
+    for (const auto& box : c.wall_boxes) {
+        std::array<AxisLattice, D> lat;
+        std::array<int, D> lo{}, hi{};
+        wall_box_lattice<D>(box, c, rows, lat, lo, hi);
+        double all = 1, inside = 1;  // nodes, and those behind no closed face
+        for (int a = 0; a < D; ++a) {
+            all *= double(hi[a] - lo[a] + 1);
+            if (c.periodic[a]) { inside *= double(hi[a] - lo[a] + 1); continue; }
+            const int from = face_open(box, a, -1) ? lo[a] : 1, to = face_open(box, a, +1) ? hi[a] : lat[a].n - 1;
+            inside *= double(std::max(0, to - from + 1));
+        }
+        e.wall += all - inside;
+    }
+    for (const auto& plane : c.wall_planes) {
+        double n = rows;
+        for (int a = 0; a < D; ++a)
+            if (a != plane.axis) n *= double(lattice_along(plane.min[a], plane.max[a], c.spacing, a, "wall plane").n + (c.periodic[a] ? 0 : 1));
+        e.wall += n;
+    }
+    for (const auto& box : c.fluid_boxes) {
+        double n = 1;
+        for (int a = 0; a < D; ++a) n *= double(lattice_along(box.min[a], box.max[a], c.spacing, a, "fluid box").n + (c.periodic[a] ? 0 : 1));
+        e.fluid += n;
+    }
+    return e;
+}
+
+template <int D>
+void add_wall_box(Particles<D>& p, const WallBoxSpec& box, const Case& c, int rows, real mass) {
+    std::array<AxisLattice, D> lat;
+    std::array<int, D> lo{}, hi{};
+    wall_box_lattice<D>(box, c, rows, lat, lo, hi);
     for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
         // A node is a wall node if it lies on or behind a closed face. Its normal points from
         // it to the nearest point of the box surface (on the surface: the faces' mean normal).
@@ -193,6 +236,10 @@ Setup<D> build_box_setup(const Case& c) {
     const int rows = wall_layer_count(c);
     Setup<D> s{make_particles<D>(solver_config_of(c)), domain_of<D>(c)};
     Particles<D>& p = s.particles;
+    const ParticleEstimate e = box_particle_estimate<D>(c, rows, bytes_per_particle(p));
+    check_fits_in_memory(e, c.spacing, D, c.source_file, "the case");
+    p.wall.reserve(std::size_t(e.wall));
+    p.fluid.reserve(std::size_t(e.fluid));
     for (const auto& box : c.wall_boxes) add_wall_box(p, box, c, rows, mass);
     for (const auto& plane : c.wall_planes) add_wall_plane(p, plane, c, rows, mass);
     for (const auto& box : c.fluid_boxes) add_fluid_box(p, box, c, mass);

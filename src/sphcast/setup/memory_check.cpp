@@ -9,8 +9,9 @@
 
 namespace sphcast {
 
-ParticleEstimate estimate_particles(int dimension, double measure, double boundary, double dp, int wall_rows) {
+ParticleEstimate estimate_particles(int dimension, double measure, double boundary, double dp, int wall_rows, ParticleBytes per) {
     ParticleEstimate e;
+    e.per = per;
     e.fluid = measure / std::pow(dp, dimension);
     e.wall = boundary * wall_rows / std::pow(dp, dimension - 1);
     return e;
@@ -26,16 +27,17 @@ std::size_t available_memory_bytes() {
     return 0;
 }
 
-void check_fits_in_memory(const ParticleEstimate& e, double dp, int dimension, const std::string& file) {
+void check_fits_in_memory(const ParticleEstimate& e, double dp, int dimension, const std::string& file, const std::string& what) {
     const std::size_t available = available_memory_bytes();
     if (available == 0 || e.bytes() <= double(available)) return;
     // Particle counts scale as dp^-D (fluid) and dp^-(D-1) (walls): the fluid dominates.
     const double fit = dp * std::pow(e.bytes() / (0.8 * double(available)), 1.0 / dimension);
     char text[512];
     std::snprintf(text, sizeof text,
-                  "%s: at particles.spacing = %g m the die needs about %.3g particles (%.3g fluid when full, %.3g wall), "
+                  "%s: at particles.spacing = %g m %s needs about %.3g particles (%.3g fluid%s, %.3g wall), "
                   "about %.1f GiB, but this machine has %.1f GiB available; raise particles.spacing to %.2g m or more",
-                  file.c_str(), dp, e.fluid + e.wall, e.fluid, e.wall, e.bytes() / 1073741824.0,
+                  file.c_str(), dp, what.c_str(), e.fluid + e.wall, e.fluid, what == "the die" ? " when full" : "", e.wall,
+                  e.bytes() / 1073741824.0,
                   double(available) / 1073741824.0, fit);
     throw InputError(text);
 }
