@@ -1,5 +1,6 @@
-// The paper's inlet (Sec. 4.1.2): gate shapes, shot profiles, row spawning, and a straight
-// channel fed through it (flow rate, plug profile, row spacing, mass accounting).
+// The paper's inlet (Sec. 4.1.2): gate shapes, shot profiles, row spawning from the inlet
+// group into the fluid group, and a straight channel fed through it (flow rate, plug profile,
+// row spacing, mass accounting).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,9 +9,10 @@
 
 #include "sphcast/case/reader.hpp"
 #include "sphcast/inlet/inlet.hpp"
-#include "sphcast/run/simulation.hpp"
 #include "sphcast/setup/box_setup.hpp"
 #include "sphcast/setup/inlet_setup.hpp"
+#include "sphcast/setup/solver_config.hpp"
+#include "sphcast/solver/simulation.hpp"
 
 namespace {
 
@@ -52,37 +54,52 @@ TEST(InletShape, SharesCoverTheGateExactly) {
     for (const auto& o : c.offsets) EXPECT_LE(std::hypot(o[0], o[1]), 0.006 - 0.00025 + 1e-12);
 }
 
-// Spawning: a row per row spacing of travel, at the gate, with the control particles' state.
+// Spawning: a row per row spacing of travel, at the gate, into the fluid group, with the
+// control particles' state.
 TEST(Inlet, SpawnsOneRowPerRowSpacingAtTheGate) {
     const double dp = 0.001, u = 2.0;
     Inlet<2> inlet(segment_inlet({{0, 0}}, {{1, 0}}, 0.01, dp), ShotProfile::constant(u), 3, 1000);
-    ParticleSet<2> p;
+    SolverConfig config;
+    config.spacing = dp;
+    config.h = 1.3 * dp;
+    Particles<2> p = make_particles<2>(config);
     inlet.place(p);
-    ASSERT_EQ(p.size(), 40u);
-    EXPECT_EQ(p.count(Kind::inlet_control), 10u);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        EXPECT_LT(p.position[i][0], -0.5 * dp);
-        if (p.kind[i] == Kind::inlet_control) p.density[i] = 1003;  // as if the fluid pressed on it
+    ASSERT_EQ(p.inlet.size(), 40u);
+    EXPECT_EQ(p.fluid.size(), 0u);
+    const float* control_row = p.inlet.scalar_data("control_row");
+    const VectorRef<2> inlet_x = vector_field<2>(p.inlet, "position");
+    std::size_t controls = 0;
+    for (std::size_t i = 0; i < p.inlet.size(); ++i) {
+        EXPECT_LT(inlet_x[i][0], -0.5 * dp);
+        if (control_row[i] > 0) {
+            ++controls;
+            p.inlet.scalar("density")[i] = 1003;  // as if the fluid pressed on it
+        }
     }
+    EXPECT_EQ(controls, 10u);
     const double dt = 1e-5;  // 0.02 dp per step
     std::size_t added = 0;
     double t = 0;
     for (int s = 0; s < 249; ++s, t += dt) added += inlet.advance(p, t, dt);
     EXPECT_EQ(added, 40u);  // 4.98 spacings travelled: 4 rows
+    EXPECT_EQ(p.fluid.size(), 40u);
+    EXPECT_EQ(p.inlet.size(), 40u);  // the inlet set steps back, it is not used up
     EXPECT_NEAR(inlet.travel(), 0.98 * dp, 1e-9);
     EXPECT_NEAR(inlet.injected_mass(), 40 * double(real(1000 * dp * dp)), 1e-15);
     // Every row appears at the gate (x = 0, within one step's travel) and, with no solver
-    // moving them here, stays there; each has the control row's state.
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (is_fluid(p.kind[i])) {
-            EXPECT_NEAR(p.position[i][0], 0.0, 0.021 * dp);
-            EXPECT_EQ(p.density[i], real(1003));
-            EXPECT_FLOAT_EQ(p.velocity_half[i][0], real(u));
-        }
-    // The control row has travelled 0.98 dp from its home one spacing upstream.
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.kind[i] == Kind::inlet_control) { EXPECT_NEAR(p.position[i][0], -0.02 * dp, 1e-7); }
+    // moving them here, stays there; each has the control row's state, its half-step copy
+    // (the leapfrog's state at t0) too, and the inlet particles' mass.
+    const VectorRef<2> x = vector_field<2>(p.fluid, "position"), v_half = vector_field<2>(p.fluid, "velocity_half");
+    for (std::size_t i = 0; i < p.fluid.size(); ++i) {
+        EXPECT_NEAR(x[i][0], 0.0, 0.021 * dp);
+        EXPECT_EQ(p.fluid.scalar("density")[i], real(1003));
+        EXPECT_EQ(p.fluid.scalar("density_half")[i], real(1003));
+        EXPECT_FLOAT_EQ(v_half[i][0], real(u));
+        EXPECT_EQ(p.fluid.scalar("mass")[i], real(inlet.particle_mass()));
     }
+    // The control row has travelled 0.98 dp from its home one spacing upstream.
+    for (std::size_t i = 0; i < p.inlet.size(); ++i)
+        if (control_row[i] > 0) { EXPECT_NEAR(inlet_x[i][0], -0.02 * dp, 1e-7); }
 }
 
 // A straight channel, walls on y = 0 and y = 0.01 (fluid one spacing from each), fed through
@@ -108,9 +125,9 @@ TEST(InletChannel, FlowRatePlugProfileRowSpacingAndMassAccounting) {
     const Case c = channel_case(0.06);
     sphcast::Setup<2> setup = build_box_setup<2>(c);
     auto inlet = place_inlet<2>(c, inlet_shape_of<2>(c), setup.particles);
-    Simulation<2> sim(c, std::move(setup.particles), setup.domain, std::move(inlet));
+    Simulation<2> sim(solver_config_of(c), std::move(setup.particles), setup.domain, std::move(inlet));
     while (sim.time() < 0.06 - 1e-12) sim.step(0.06);
-    const auto& p = sim.particles();
+    const Particles<2>& p = sim.particles();
     // Flow rate against rho0 u W (per unit thickness): within 1 % (whole rows only), and exact
     // once the inlet's travel since its last row is counted.
     const Inlet<2>& in = *sim.inlet();
@@ -119,24 +136,28 @@ TEST(InletChannel, FlowRatePlugProfileRowSpacingAndMassAccounting) {
     const double per_length = in.particle_mass() * double(in.shape().offsets.size()) / in.shape().row_spacing;
     EXPECT_NEAR((in.injected_mass() + in.travel() * per_length) / nominal, 1.0, 1e-6);
     // Mass accounting: injected = inside + outflow, exactly.
+    const float* mass = p.fluid.scalar_data("mass");
     double inside = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (is_fluid(p.kind[i])) inside += p.mass[i];
+    for (std::size_t i = 0; i < p.fluid.size(); ++i) inside += mass[i];
     EXPECT_GT(sim.outflow_mass(), 0.0);
     EXPECT_EQ(sim.inlet()->injected_mass(), inside + sim.outflow_mass());
     // Plug profile just downstream of the gate, 0.002 < x < 0.004: every particle within 5 %
     // of the gate velocity along x, and no cross flow above 5 %.
-    // Row spacing there: nearest-neighbour distance within 10 % of dp (no gaps, no overlaps).
+    // Row spacing there: nearest-neighbour distance among the fluid and the inlet set within
+    // 10 % of dp (no gaps, no overlaps).
+    const VectorRef<2> x = vector_field<2>(p.fluid, "position"), v = vector_field<2>(p.fluid, "velocity");
+    const VectorRef<2> x_inlet = vector_field<2>(p.inlet, "position");
     int sampled = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!is_fluid(p.kind[i]) || p.position[i][0] < 0.002 || p.position[i][0] > 0.004) continue;
+    for (std::size_t i = 0; i < p.fluid.size(); ++i) {
+        if (x[i][0] < 0.002 || x[i][0] > 0.004) continue;
         ++sampled;
-        EXPECT_NEAR(p.velocity[i][0], 1.0, 0.05) << "at y = " << p.position[i][1];
-        EXPECT_LT(std::abs(p.velocity[i][1]), 0.05);
+        EXPECT_NEAR(v[i][0], 1.0, 0.05) << "at y = " << x[i][1];
+        EXPECT_LT(std::abs(v[i][1]), 0.05);
         double nearest = 1e9;
-        for (std::size_t j = 0; j < p.size(); ++j)
-            if (j != i && !is_wall(p.kind[j])) nearest = std::min(nearest, double(norm(p.position[j] - p.position[i])));
-        EXPECT_NEAR(nearest / 0.0005, 1.0, 0.1) << "at (" << p.position[i][0] << ", " << p.position[i][1] << ")";
+        for (std::size_t j = 0; j < p.fluid.size(); ++j)
+            if (j != i) nearest = std::min(nearest, double(norm(x[j] - x[i])));
+        for (std::size_t j = 0; j < p.inlet.size(); ++j) nearest = std::min(nearest, double(norm(x_inlet[j] - x[i])));
+        EXPECT_NEAR(nearest / 0.0005, 1.0, 0.1) << "at (" << x[i][0] << ", " << x[i][1] << ")";
     }
     EXPECT_GT(sampled, 50);
     EXPECT_LT(sim.max_density_deviation(), 0.01);

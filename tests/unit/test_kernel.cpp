@@ -1,5 +1,7 @@
 // Cubic spline kernel, Eq. 4: normalisation (continuous and on the particle lattice),
 // gradient antisymmetry and consistency with value(), compact support, continuity at R = 1.
+// value() and dwdr_over_r() take their number type from the argument (a float or a SIMD
+// pack), so every argument here is a real: value(0) would compute in int.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -140,7 +142,7 @@ void expect_compact_support() {
         const real edge = w.support();
         EXPECT_EQ(edge, 2 * h);
         EXPECT_GT(w.value(std::nextafter(edge, 0.0f)), 0.0f);  // the support reaches 2h
-        EXPECT_LE(w.value(edge), 1e-12 * w.value(0));
+        EXPECT_LE(w.value(edge), 1e-12 * w.value(real(0)));
         EXPECT_LE(-w.dwdr_over_r(edge) * edge, 1e-12 * w.alpha / h);
         for (real r : {std::nextafter(edge, 10.0f), real(2.0 + 1e-6) * h, real(2.5) * h, real(100) * h}) {
             EXPECT_EQ(w.value(r), 0.0f) << "h = " << h << ", r / h = " << r / h;
@@ -170,8 +172,8 @@ void expect_continuous_at_r_equals_h() {
     EXPECT_NEAR(w.dwdr_over_r(below) * below, slope, tol / h);
     EXPECT_NEAR(w.dwdr_over_r(above) * above, slope, tol / h);
     // And the peak: W(0) = 2 alpha / 3 with a finite dW/dr / r, so self terms are safe.
-    EXPECT_NEAR(w.value(0), 2 * w.alpha / 3, tol);
-    EXPECT_NEAR(w.dwdr_over_r(0), -2 * w.alpha / (h * h), tol / (h * h));
+    EXPECT_NEAR(w.value(real(0)), 2 * w.alpha / 3, tol);
+    EXPECT_NEAR(w.dwdr_over_r(real(0)), -2 * w.alpha / (h * h), tol / (h * h));
 }
 
 TEST(KernelContinuity, ValueAndSlopeContinuousAtROne) {

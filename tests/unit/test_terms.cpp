@@ -1,6 +1,7 @@
 // The physics terms one by one, against hand computation: Tait EOS (Eq. 8), Lennard-Jones
 // wall force (Eq. 9), artificial viscosity (Eq. 7), continuity and pressure pair terms
-// (Eqs. 5-6), XSPH (Eq. 21), time-step limits (Eqs. 14-15) and the MLS density (Eqs. 16-20).
+// (Eqs. 5-6), XSPH (Eq. 21), time-step limits (Eqs. 14-15) and the MLS density (Eqs. 16-20);
+// XSPH and MLS also through the loop layer's gather over a cell grid.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -8,9 +9,10 @@
 #include <limits>
 #include <random>
 
+#include "sphcast/core/particles.hpp"
+#include "sphcast/exec/loops.hpp"
 #include "sphcast/integrate/time_step.hpp"
 #include "sphcast/neighbours/cell_grid.hpp"
-#include "sphcast/particles/particle_set.hpp"
 #include "sphcast/physics/artificial_viscosity.hpp"
 #include "sphcast/physics/continuity.hpp"
 #include "sphcast/physics/equation_of_state.hpp"
@@ -18,8 +20,10 @@
 #include "sphcast/physics/lennard_jones.hpp"
 #include "sphcast/physics/mls.hpp"
 #include "sphcast/physics/momentum.hpp"
-#include "sphcast/physics/rates.hpp"
 #include "sphcast/physics/xsph.hpp"
+#include "sphcast/setup/particle_writer.hpp"
+#include "sphcast/solver/config.hpp"
+#include "sphcast/solver/simulation.hpp"
 
 namespace sphcast {
 namespace {
@@ -27,13 +31,16 @@ namespace {
 // Float fields: a handful of roundings, each 6e-8 relative.
 constexpr double float_tol = 1e-6;
 
+// The pair functions and the kernel take their number type from their arguments (a float, or
+// a SIMD pack in the passes), so every argument here is a float: an int would compute in int.
+
 // ---------------------------------------------------------------- Tait EOS, Eq. 8
 
 TEST(TermsEquationOfState, ZeroPressureAtRestDensityAndB) {
     const TaitEquationOfState eos(1000, 20);
     EXPECT_EQ(eos.tait_pressure(1000), 0.0f);
     EXPECT_NEAR(eos.B, 1000.0 * 20 * 20 / 7, float_tol * eos.B);
-    EXPECT_EQ(eos.sound_speed(1000), 20.0f);
+    EXPECT_EQ(eos.sound_speed(1000.0f), 20.0f);
 }
 
 TEST(TermsEquationOfState, OnePercentCompressionAndInverse) {
@@ -72,7 +79,7 @@ TEST(TermsLennardJones, ZeroFromCutOffAndAtCoincidence) {
     const Vec<2> dir{{0.6f, 0.8f}};
     const real r0 = wall.r0;
     for (real r2 : {r0 * r0, std::nextafter(r0 * r0, 1.0f), 4 * r0 * r0, 0.0f}) {
-        const Vec<2> f = lennard_jones_wall_force(wall, dir * std::sqrt(r2), r2);
+        const Vec<2> f = lennard_jones_wall_force<2>(wall, dir * std::sqrt(r2), r2);
         EXPECT_EQ(f[0], 0.0f) << "r2 / r0^2 = " << r2 / (r0 * r0);
         EXPECT_EQ(f[1], 0.0f);
     }
@@ -81,7 +88,7 @@ TEST(TermsLennardJones, ZeroFromCutOffAndAtCoincidence) {
 TEST(TermsLennardJones, MatchesEquationAtHalfCutOff) {
     const Vec<3> x_ij{{0.0f, 0.6f * 0.001f, -0.8f * 0.001f}};  // r = 0.5 r0
     const real r2 = norm2(x_ij);
-    const Vec<3> f = lennard_jones_wall_force(wall, x_ij, r2);
+    const Vec<3> f = lennard_jones_wall_force<3>(wall, x_ij, r2);
     const double scale = 4.0 * (std::pow(2.0, 12) - std::pow(2.0, 4)) / (1e-3 * 1e-3);  // D (q^12 - q^4) / r^2
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(f[a], scale * x_ij[a], float_tol * scale * 1e-3);
 }
@@ -93,7 +100,7 @@ TEST(TermsLennardJones, RepulsiveAlongPairVectorInsideCutOff) {
     for (double s = 0.2; s < 0.999; s += 0.01) {  // r / r0 increasing: the force must weaken
         const double t = angle(rng);
         const Vec<2> x_ij{{real(s * wall.r0 * std::cos(t)), real(s * wall.r0 * std::sin(t))}};
-        const Vec<2> f = lennard_jones_wall_force(wall, x_ij, norm2(x_ij));
+        const Vec<2> f = lennard_jones_wall_force<2>(wall, x_ij, norm2(x_ij));
         const double along = dot(f, x_ij) / norm(x_ij);  // > 0: pushes i away from wall j
         const double across = f[0] * x_ij[1] - f[1] * x_ij[0];
         EXPECT_GT(along, 0) << "r / r0 = " << s;
@@ -109,7 +116,7 @@ TEST(TermsArtificialViscosity, ApproachRateByHand) {
     const real h = 0.01f;
     const Vec<2> x_ij{{0.006f, 0.008f}}, v_ij{{-1.0f, 0.5f}};
     const double expected = 0.01 * (-0.006 + 0.004) / (1e-4 + 0.01 * 1e-4);  // h v.x / (r^2 + 0.01 h^2)
-    EXPECT_NEAR(approach_rate(h, v_ij, x_ij, norm2(x_ij)), expected, float_tol * std::abs(expected));
+    EXPECT_NEAR(approach_rate<2>(h, v_ij, x_ij, norm2(x_ij)), expected, float_tol * std::abs(expected));
 }
 
 TEST(TermsArtificialViscosity, ZeroWhenSeparatingFormulaWhenApproaching) {
@@ -132,13 +139,13 @@ TEST(TermsPairTerms, ContinuityCompressesAndPressureConservesMomentum) {
     const real r = norm(x_ij);
     const Vec<2> grad_i = w.gradient(x_ij, r), grad_j = w.gradient(-x_ij, r);
     const real m_i = 0.1f, m_j = 0.13f;
-    const real drho = continuity_density_rate(m_j, v_ij, grad_i);
+    const real drho = continuity_density_rate<2>(m_j, v_ij, grad_i);
     EXPECT_GT(drho, 0);
     EXPECT_NEAR(drho, m_j * (double(v_ij[0]) * grad_i[0] + double(v_ij[1]) * grad_i[1]), float_tol * drho);
 
     const real P_i = 3e4f / (1000 * 1000), P_j = 1e4f / (990 * 990), Pi = 2e-3f;
-    const Vec<2> a_i = pressure_acceleration(m_j, P_i, P_j, Pi, grad_i);
-    const Vec<2> a_j = pressure_acceleration(m_i, P_j, P_i, Pi, grad_j);
+    const Vec<2> a_i = pressure_acceleration<2>(m_j, P_i, P_j, Pi, grad_i);
+    const Vec<2> a_j = pressure_acceleration<2>(m_i, P_j, P_i, Pi, grad_j);
     EXPECT_GT(dot(a_i, x_ij), 0);  // positive pressure pushes i away from j
     for (int a = 0; a < 2; ++a) EXPECT_NEAR(m_i * a_i[a], -m_j * a_j[a], float_tol * std::abs(m_i * a_i[a]));
 }
@@ -147,32 +154,53 @@ TEST(TermsPairTerms, ContinuityCompressesAndPressureConservesMomentum) {
 
 TEST(TermsXsph, PairTermPointsToNeighbourVelocity) {
     const Vec<2> v_ji{{-2.0f, 0.5f}};
-    const Vec<2> dx = xsph_correction(0.3f, 0.004f, 1000.0f, v_ji, 50.0f);
+    const Vec<2> dx = xsph_correction<2>(0.3f, 0.004f, 1000.0f, v_ji, 50.0f);
     const double scale = 0.3 * 0.004 * 50 / 1000;
     EXPECT_NEAR(dx[0], scale * -2.0, float_tol * scale);
     EXPECT_NEAR(dx[1], scale * 0.5, float_tol * scale);
 }
 
-// Through the gather pass: a particle moving at +x past one at rest is slowed by XSPH and
-// the resting one dragged along, by eps m W / rho each.
+// A solver configuration for particles of spacing dp with h = 1.3 dp, the paper's ratio.
+SolverConfig config_for(double dp) {
+    SolverConfig c;
+    c.spacing = dp;
+    c.h = 1.3 * dp;
+    c.rest_density = 1000;
+    c.sound_speed = 10;
+    return c;
+}
+
+using FluidSource = Source<2, CellGrid<2>, FlowView<2>>;
+
+// Through the loop layer: a particle moving at +x past one at rest is slowed by XSPH and
+// the resting one dragged along, by eps m W / rho each. gather() runs the Xsph term over the
+// neighbours the grid hands out, i itself left out (self), as the melt's first pass does.
 TEST(TermsXsph, GatherPassSmoothsTowardsNeighbour) {
     const real dp = 0.01f, rho0 = 1000, m = rho0 * dp * dp;
-    PhysicsModel<2> model;
-    model.kernel = CubicSplineKernel<2>(1.3f * dp);
-    model.eos = TaitEquationOfState(rho0, 10);
-    model.xsph_epsilon = 0.3f;
-    ParticleSet<2> p;
-    p.add(Kind::fluid, Vec<2>{{0, 0}}, Vec<2>{{1, 0}}, m, rho0);
-    p.add(Kind::fluid, Vec<2>{{dp, 0}}, Vec<2>{}, m, rho0);
+    SolverConfig c = config_for(dp);
+    c.xsph_epsilon = 0.3;
+    const CubicSplineKernel<2> kernel(real(c.h));
+    Particles<2> p = make_particles<2>(c);
+    add_fluid_particle<2>(p, Vec<2>{{0, 0}}, Vec<2>{{1, 0}}, m, rho0);
+    add_fluid_particle<2>(p, Vec<2>{{dp, 0}}, Vec<2>{}, m, rho0);
     CellGrid<2> grid;
-    grid.build(p, model.kernel.support(), Domain<2>{});
-    density_and_strain_rates(p, grid, model);
-    accelerations(p, grid, model);
-    const double expected = 0.3 * m * model.kernel.value(dp) / rho0;
+    grid.build(p.fluid, kernel.support(), Domain<2>{});
+    const FlowView<2> view = flow_view<2>(p.fluid);
+    const std::uint32_t* id = integer_field<std::uint32_t>(p.fluid, "id");
+    const Xsph xsph{real(c.xsph_epsilon)};
+    const double expected = 0.3 * m * kernel.value(dp) / rho0;
     for (std::size_t k = 0; k < 2; ++k) {
-        const double sign = p.id[k] == 0 ? -1 : 1;
-        EXPECT_NEAR(p.xsph_velocity[k][0], sign * expected, float_tol * expected) << "id " << p.id[k];
-        EXPECT_EQ(p.xsph_velocity[k][1], 0.0f);
+        struct Sums {
+            Vec<2, Pack> v_i;
+            Pack rho_i;
+            Vec<2, Pack> xsph{};
+        } s;
+        s.v_i = broadcast<Pack>(view.velocity[k]);
+        s.rho_i = view.density[k];
+        gather(s, k, view.position[k], kernel, FluidSource{grid, view.position, view, true}, xsph);
+        const double sign = id[k] == 0 ? -1 : 1;
+        EXPECT_NEAR(total(s.xsph[0]), sign * expected, float_tol * expected) << "id " << id[k];
+        EXPECT_EQ(total(s.xsph[1]), 0.0f);
     }
 }
 
@@ -206,8 +234,9 @@ struct LinearDensityBlock {
     int n;
     double length;
     CubicSplineKernel<D> kernel{real(1.3 * dp)};
-    ParticleSet<D> p;
+    Particles<D> p = make_particles<D>(config_for(dp));
     CellGrid<D> grid;
+    FlowView<D> view;
 
     explicit LinearDensityBlock(int n_) : n(n_), length((n_ - 1) * dp) {
         std::array<int, D> k{};
@@ -215,28 +244,36 @@ struct LinearDensityBlock {
             Vec<D> x;
             for (int a = 0; a < D; ++a) x[a] = real(k[a] * dp);
             const double rho = field(x);
-            p.add(Kind::fluid, x, Vec<D>{}, real(rho * std::pow(dp, D)), real(rho));
+            add_fluid_particle<D>(p, x, Vec<D>{}, real(rho * std::pow(dp, D)), real(rho));
             int a = 0;
             while (a < D && ++k[a] == n) k[a++] = 0;
             if (a == D) break;
         }
-        grid.build(p, kernel.support(), Domain<D>{});
+        grid.build(p.fluid, kernel.support(), Domain<D>{});
+        view = flow_view<D>(p.fluid);
     }
 
+    std::size_t size() const { return view.size; }
+    std::uint32_t id(std::size_t i) const { return integer_field<std::uint32_t>(p.fluid, "id")[i]; }
     double field(const Vec<D>& x) const { return rho0 * (1 + 0.01 * x[0] / length); }
+
+    // Eq. 16 through the loop layer, the melt as its only source, i itself included.
+    double mls(std::size_t i) const {
+        return mls_density<D>(i, view.position[i], kernel, Source<D, CellGrid<D>, FlowView<D>>{grid, view.position, view, false});
+    }
 
     double shepard(std::size_t i) const {
         double num = 0, den = 0;
-        grid.for_each_neighbour(p, i, [&](std::size_t j, const Vec<D>&, real r2) {
+        grid.for_each_neighbour(view.position, view.position[i], [&](std::size_t j, const Vec<D>&, real r2) {
             const double w = kernel.value(std::sqrt(r2));
-            num += p.mass[j] * w;
-            den += double(p.mass[j] / p.density[j]) * w;
+            num += view.mass[j] * w;
+            den += double(view.mass[j] / view.density[j]) * w;
         });
         return num / den;
     }
 
     // Lattice index of particle i along axis a (positions are exact multiples of dp).
-    int index(std::size_t i, int a) const { return int(std::lround(p.position[i][a] / dp)); }
+    int index(std::size_t i, int a) const { return int(std::lround(view.position[i][a] / dp)); }
     bool interior(std::size_t i) const {
         for (int a = 0; a < D; ++a)
             if (index(i, a) < 3 || index(i, a) > n - 4) return false;  // 3 dp > 2h
@@ -251,9 +288,9 @@ template <int D>
 void expect_linear_density_reproduced(int n) {
     const LinearDensityBlock<D> b(n);
     int surface = 0, interior = 0;
-    for (std::size_t i = 0; i < b.p.size(); ++i) {
-        const double exact = b.field(b.p.position[i]);
-        EXPECT_NEAR(mls_density(b.p, b.grid, b.kernel, i), exact, 1e-5 * exact) << "particle id " << b.p.id[i];
+    for (std::size_t i = 0; i < b.size(); ++i) {
+        const double exact = b.field(b.view.position[i]);
+        EXPECT_NEAR(b.mls(i), exact, 1e-5 * exact) << "particle id " << b.id(i);
         const double shepard_error = b.shepard(i) / exact - 1;
         const int ix = b.index(i, 0);
         if (b.interior(i)) {
@@ -276,22 +313,25 @@ TEST(TermsMls, LinearDensityExactInsideAndAtSurface3D) { expect_linear_density_r
 // density falls back to the Shepard sum, finite and equal to it.
 TEST(TermsMls, TooFewNeighboursFallsBackToShepard) {
     const CubicSplineKernel<2> kernel(0.013f);
-    ParticleSet<2> lone;
-    lone.add(Kind::fluid, Vec<2>{{0.5f, 0.5f}}, Vec<2>{}, 0.1f, 1003.0f);
     CellGrid<2> grid;
-    grid.build(lone, kernel.support(), Domain<2>{});
-    EXPECT_NEAR(mls_density(lone, grid, kernel, 0), 1003.0, float_tol * 1003);  // m W(0) / (V W(0))
+    Particles<2> lone = make_particles<2>(config_for(0.01));
+    add_fluid_particle<2>(lone, Vec<2>{{0.5f, 0.5f}}, Vec<2>{}, 0.1f, 1003.0f);
+    grid.build(lone.fluid, kernel.support(), Domain<2>{});
+    const FlowView<2> one = flow_view<2>(lone.fluid);
+    EXPECT_NEAR(mls_density<2>(0, one.position[0], kernel, FluidSource{grid, one.position, one, false}), 1003.0,
+                float_tol * 1003);  // m W(0) / (V W(0))
 
-    ParticleSet<2> line;  // collinear: no information along y
-    line.add(Kind::fluid, Vec<2>{{0, 0}}, Vec<2>{}, 0.1f, 1000.0f);
-    line.add(Kind::fluid, Vec<2>{{0.01f, 0}}, Vec<2>{}, 0.12f, 1010.0f);
-    grid.build(line, kernel.support(), Domain<2>{});
-    const double w0 = kernel.value(0), w1 = kernel.value(0.01f);
+    Particles<2> line = make_particles<2>(config_for(0.01));  // collinear: no information along y
+    add_fluid_particle<2>(line, Vec<2>{{0, 0}}, Vec<2>{}, 0.1f, 1000.0f);
+    add_fluid_particle<2>(line, Vec<2>{{0.01f, 0}}, Vec<2>{}, 0.12f, 1010.0f);
+    grid.build(line.fluid, kernel.support(), Domain<2>{});
+    const FlowView<2> two = flow_view<2>(line.fluid);
+    const double w0 = kernel.value(0.0f), w1 = kernel.value(0.01f);
     for (std::size_t i = 0; i < 2; ++i) {
         const std::size_t j = 1 - i;
-        const double expected = (line.mass[i] * w0 + line.mass[j] * w1) /
-                                (double(line.mass[i] / line.density[i]) * w0 + double(line.mass[j] / line.density[j]) * w1);
-        const real rho = mls_density(line, grid, kernel, i);
+        const double expected = (two.mass[i] * w0 + two.mass[j] * w1) /
+                                (double(two.mass[i] / two.density[i]) * w0 + double(two.mass[j] / two.density[j]) * w1);
+        const real rho = mls_density<2>(i, two.position[i], kernel, FluidSource{grid, two.position, two, false});
         ASSERT_TRUE(std::isfinite(rho));
         EXPECT_NEAR(rho, expected, float_tol * expected);
     }
