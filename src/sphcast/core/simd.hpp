@@ -5,6 +5,7 @@
 // Masks say which lanes hold a real neighbour: sums add only where the mask is set, so lanes
 // past a cell's end or beyond the support can hold anything, even NaN.
 #include <cmath>
+#include <type_traits>
 // GCC 12's AVX-512 intrinsics, inlined into the simd types, trip -Wmaybe-uninitialized.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -23,6 +24,11 @@ namespace stdx = std::experimental;
 using Pack = stdx::native_simd<float>;
 using PackMask = Pack::mask_type;
 inline constexpr int pack_width = int(Pack::size());
+
+// The number types a pair term runs on: one float, or a pack of them. (Constraining to these
+// keeps a call like kernel.value(0) from computing in int.)
+template <class R>
+concept Lane = std::is_same_v<R, float> || std::is_same_v<R, Pack>;
 
 template <class R> struct MaskOf { using type = bool; };
 template <> struct MaskOf<Pack> { using type = PackMask; };

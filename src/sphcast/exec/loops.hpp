@@ -120,14 +120,18 @@ template <int D, class Kernel, class Sums, class Search, class View, class... Te
     constexpr int columns = View::columns(reads);
     using Stage = Staging<D, columns>;
     thread_local Stage st;
-    // The source's columns to copy, and a view of the same fields pointing at the copies.
-    View from = source.fields, staged{};
+    // A view of the source's fields pointing at this thread's staged copies (set up once),
+    // and the source columns to copy.
+    thread_local const View staged = [] {
+        View v{};
+        int c = 0;
+        v.for_each_column(reads, [&](auto& col) { col = st.column[c++]; });
+        return v;
+    }();
     const float* src[columns > 0 ? columns : 1] = {};
     {
         int c = 0;
-        from.for_each_column(reads, [&](float*& col) { src[c++] = col; });
-        c = 0;
-        staged.for_each_column(reads, [&](float*& col) { col = st.column[c++]; });
+        source.fields.for_each_column(reads, [&](float* col) { src[c++] = col; });
     }
     const real support2 = kernel.support() * kernel.support();
     // Locals, so that the staging stores cannot be taken to alias them.

@@ -55,7 +55,11 @@ public:
     // x - x_j + shift), in a fixed order, so results do not depend on the thread count.
     template <typename F>
     void for_each_range(const Vec<D>& x, F&& f) const {
-        if (cell_count() == 0) return;
+        if (empty_) return;
+        // A point a support or more outside the particles' box has no neighbour here (on an
+        // open axis; a periodic axis wraps).
+        for (int a = 0; a < D; ++a)
+            if (!domain_.periodic[a] && (x[a] < lo_[a] - support_ || x[a] > hi_[a] + support_)) return;
         const std::array<int, D> ci = cell_coords(x);
         // Squared distances from x to its own cell's lower and upper faces: a cell whose
         // nearest point is beyond the support holds no neighbour.
@@ -162,6 +166,10 @@ private:
             for (std::size_t i = 0; i < n; ++i) { lo[a] = std::min(lo[a], x.c[a][i]); hi[a] = std::max(hi[a], x.c[a][i]); }
         }
         if (n == 0) lo = hi = Vec<D>{};  // an empty group still gets a (one-cell) grid
+        lo_ = lo;
+        hi_ = hi;
+        empty_ = n == 0;
+        support_ = support;
         // Far-flung particles must not blow up the cell count: grow the cells instead
         // (larger cells stay correct, only slower).
         const double max_cells = 8.0 * double(n) + 1024.0;
@@ -279,7 +287,9 @@ private:
     }
 
     Domain<D> domain_{};
-    real support2_ = 0;
+    real support2_ = 0, support_ = 0;
+    Vec<D> lo_{}, hi_{};  // the box of the group's particles
+    bool empty_ = true;
     std::array<int, D> n_{};
     Vec<D> origin_{};
     std::array<real, D> cell_size_{};

@@ -32,7 +32,7 @@ struct TaitEquationOfState {
     // Local sound speed c = c0 (rho/rho0)^((gamma-1)/2), used by the time step, Eq. 14.
     // Per pair in the artificial viscosity, so R may be a SIMD pack; gamma = 7 is the case
     // the passes run (other exponents go through exp and log).
-    template <class R = real>
+    template <Lane R = real>
     R sound_speed(R rho) const {
         const R x = rho / rho0;
         if (gamma == 7) return c0 * x * x * x;

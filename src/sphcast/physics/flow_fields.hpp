@@ -81,17 +81,19 @@ struct FlowView {
     // Calls f(column) for each float column that `reads` names, in a fixed order; f takes the
     // column pointer by reference (to read it, or to point it at a staged copy). The loop
     // layer stages exactly these columns of each neighbour (exec/loops.hpp).
-    template <class F>
-    void for_each_column(unsigned reads, F&& f) {
-        if (reads & reads_velocity) for (int a = 0; a < D; ++a) f(velocity.c[a]);
-        if (reads & reads_density) f(density.v);
-        if (reads & reads_pressure) f(pressure.v);
-        if (reads & reads_mass) f(mass.v);
-        if (reads & reads_strain_rate) for (int k = 0; k < sym_size<D>; ++k) f(strain_rate.c[k]);
-        if (reads & reads_wall_depth) f(wall_depth.v);
-        if (reads & reads_sees_fluid) f(sees_fluid.v);
-        if (reads & reads_control_row) f(control_row.v);
+    template <class Self, class F>
+    static void columns_of(Self& v, unsigned reads, F&& f) {
+        if (reads & reads_velocity) for (int a = 0; a < D; ++a) f(v.velocity.c[a]);
+        if (reads & reads_density) f(v.density.v);
+        if (reads & reads_pressure) f(v.pressure.v);
+        if (reads & reads_mass) f(v.mass.v);
+        if (reads & reads_strain_rate) for (int k = 0; k < sym_size<D>; ++k) f(v.strain_rate.c[k]);
+        if (reads & reads_wall_depth) f(v.wall_depth.v);
+        if (reads & reads_sees_fluid) f(v.sees_fluid.v);
+        if (reads & reads_control_row) f(v.control_row.v);
     }
+    template <class F> void for_each_column(unsigned reads, F&& f) { columns_of(*this, reads, f); }
+    template <class F> void for_each_column(unsigned reads, F&& f) const { columns_of(*this, reads, f); }
     static constexpr int columns(unsigned reads) {
         int n = 0;
         if (reads & reads_velocity) n += D;

@@ -29,7 +29,7 @@ struct CubicSplineKernel {
 
     // W(R, h) with R = r / h, Eq. 4. Zero from r = 2h on, tested on r: inv_h is rounded, so R
     // can fall just short of 2.
-    template <class R = real>
+    template <Lane R = real>
     R value(R r) const {
         const R q = r * inv_h;
         const R s = 2 - q;
@@ -39,7 +39,7 @@ struct CubicSplineKernel {
     }
 
     // dW/dr divided by r, so that grad_i W_ij = x_ij * dwdr_over_r(r) with x_ij = x_i - x_j.
-    template <class R = real>
+    template <Lane R = real>
     R dwdr_over_r(R r) const {
         const R q = r * inv_h;
         const real scale = alpha * inv_h * inv_h;  // d/dr = (1/h) d/dR, and divide by r = R h
@@ -49,7 +49,7 @@ struct CubicSplineKernel {
         return select(r >= 2 * h, R(0), select(q >= 1, outer, inner));
     }
 
-    template <class R = real>
+    template <Lane R = real>
     Vec<D, R> gradient(const Vec<D, R>& x_ij, R r) const { return x_ij * dwdr_over_r(r); }
 };
 
