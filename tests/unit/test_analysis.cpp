@@ -11,6 +11,8 @@
 #include "sphcast/analysis/hydrostatic.hpp"
 #include "sphcast/analysis/poiseuille.hpp"
 #include "sphcast/core/error.hpp"
+#include "sphcast/physics/flow_fields.hpp"
+#include "sphcast/setup/particle_writer.hpp"
 
 namespace sphcast {
 namespace {
@@ -173,9 +175,17 @@ TEST(FitLine, RecoversAnExactLineAndRejectsDegenerateInput) {
     EXPECT_THROW(fit_line({1, 2}, {2}), InputError);
 }
 
+// Groups with the fields of the paper's scheme and no particles.
+template <int D>
+Particles<D> empty_particles() {
+    Particles<D> p;
+    declare_flow_fields(p, FlowFieldOptions{});
+    return p;
+}
+
 // Fluid particles on a square lattice of the given spacing, the first row at spacing/2 above y = 0.
 template <int D>
-void add_block(ParticleSet<D>& p, double spacing, const std::array<int, D>& n) {
+void add_block(Particles<D>& p, double spacing, const std::array<int, D>& n) {
     int total = 1;
     for (int a = 0; a < D; ++a) total *= n[a];
     for (int k = 0; k < total; ++k) {
@@ -185,72 +195,74 @@ void add_block(ParticleSet<D>& p, double spacing, const std::array<int, D>& n) {
             x[a] = real((r % n[a] + 0.5) * spacing);
             r /= n[a];
         }
-        p.add(Kind::fluid, x, Vec<D>::zero(), 1, 1000);
+        add_fluid_particle<D>(p, x, Vec<D>::zero(), 1, 1000);
     }
 }
 
 // A fluid particle at rest on the given position.
 template <int D>
-void add_drop(ParticleSet<D>& p, const std::array<double, D>& x, Kind k = Kind::fluid) {
+void add_drop(Particles<D>& p, const std::array<double, D>& x) {
     Vec<D> v;
     for (int a = 0; a < D; ++a) v[a] = real(x[a]);
-    p.add(k, v, Vec<D>::zero(), 1, 1000);
+    add_fluid_particle<D>(p, v, Vec<D>::zero(), 1, 1000);
 }
 
+// The front reads the fluid group only: walls are another group and never count.
 TEST(DamBreakFront, IgnoresSprayAheadOfTheBlock2D) {
     const double dx = 0.01;
-    ParticleSet<2> p;
+    Particles<2> p = empty_particles<2>();
     add_block<2>(p, dx, {20, 40});
     add_drop<2>(p, {0.5, 0.005});                            // lone drop on the floor
     for (int i = 0; i < 3; ++i) add_drop<2>(p, {0.4 + 0.01 * i, 0.005});  // 2 neighbours each
-    add_drop<2>(p, {0.8, 0.005}, Kind::wall);                // walls never count
     for (int i = 0; i < 4; ++i) add_drop<2>(p, {0.6 + 0.005 * i, 0.5});   // dense, but far above the floor
-    EXPECT_NEAR(dam_break_front(p, dx, 0.0), 0.195, 1e-6);
+    EXPECT_NEAR(dam_break_front<2>(p.fluid, dx, 0.0), 0.195, 1e-6);
 }
 
 TEST(DamBreakFront, ClumpOfFourOnTheFloorCounts) {
     const double dx = 0.01;
-    ParticleSet<2> p;
+    Particles<2> p = empty_particles<2>();
     add_block<2>(p, dx, {20, 40});
     for (int i = 0; i < 4; ++i) add_drop<2>(p, {0.4 + 0.01 * (i % 2), 0.005 + 0.01 * (i / 2)});
-    EXPECT_NEAR(dam_break_front(p, dx, 0.0), 0.41, 1e-6);
-    EXPECT_NEAR(dam_break_front(p, dx, 0.1), 0.195, 1e-6);  // below a raised floor: not in the layer
+    EXPECT_NEAR(dam_break_front<2>(p.fluid, dx, 0.0), 0.41, 1e-6);
+    EXPECT_NEAR(dam_break_front<2>(p.fluid, dx, 0.1), 0.195, 1e-6);  // below a raised floor: not in the layer
 }
 
 TEST(DamBreakFront, UsesTheGivenVerticalAxisIn3D) {
     const double dx = 0.02;
-    ParticleSet<3> p;
+    Particles<3> p = empty_particles<3>();
     add_block<3>(p, dx, {15, 6, 12});
     add_drop<3>(p, {0.9, 0.05, 0.01});
     for (int i = 0; i < 8; ++i)  // a 2x2x2 clump low in y, high in z
         add_drop<3>(p, {0.6 + dx * (i % 2), 0.01 + dx * ((i / 2) % 2), 0.5 + dx * (i / 4)});
-    EXPECT_NEAR(dam_break_front(p, dx, 0.0), 0.29, 1e-6);
-    EXPECT_NEAR(dam_break_front(p, dx, 0.0, 1), 0.62, 1e-6);
+    EXPECT_NEAR(dam_break_front<3>(p.fluid, dx, 0.0), 0.29, 1e-6);
+    EXPECT_NEAR(dam_break_front<3>(p.fluid, dx, 0.0, 1), 0.62, 1e-6);
 }
 
 TEST(DamBreakFront, NoFluidGivesNaNAndBadArgumentsThrow) {
-    ParticleSet<2> p;
-    p.add(Kind::wall, {{0, 0}}, {}, 1, 1000);
-    EXPECT_TRUE(std::isnan(dam_break_front(p, 0.01, 0.0)));
-    EXPECT_THROW(dam_break_front(p, 0.0, 0.0), InputError);
-    EXPECT_THROW(dam_break_front(p, 0.01, 0.0, 0), InputError);
+    Particles<2> p = empty_particles<2>();
+    add_wall_particle<2>(p, {{0, 0}}, 1, 1000, {{0, 1}}, 0);
+    EXPECT_TRUE(std::isnan(dam_break_front<2>(p.fluid, 0.01, 0.0)));
+    EXPECT_THROW(dam_break_front<2>(p.fluid, 0.0, 0.0), InputError);
+    EXPECT_THROW(dam_break_front<2>(p.fluid, 0.01, 0.0, 0), InputError);
 }
 
 TEST(DamBreakFront, LargeSetIsFast) {
     // 250k particles: an O(N^2) search would take minutes here.
     const double dx = 0.001;
-    ParticleSet<2> p;
+    Particles<2> p = empty_particles<2>();
     add_block<2>(p, dx, {500, 500});
-    EXPECT_NEAR(dam_break_front(p, dx, 0.0), 0.4995, 1e-6);
+    EXPECT_NEAR(dam_break_front<2>(p.fluid, dx, 0.0), 0.4995, 1e-6);
 }
 
+// The sums read the fluid group's predicted velocity and density at t, not the half-step ones
+// (walls and the inlet set are other groups).
 TEST(FieldStats, SumsEnergiesOverFluidOnly) {
-    ParticleSet<2> p;
-    p.add(Kind::fluid, {{1, 2}}, {{3, 4}}, 2, 1010);     // |v| = 5
-    p.add(Kind::fluid, {{0, -1}}, {{0, 1}}, 0.5, 990);
-    p.add(Kind::wall, {{0, 100}}, {{100, 0}}, 10, 2000);
-    p.add(Kind::inlet_virtual, {{0, 50}}, {{50, 0}}, 10, 2000);
-    const FieldStats<2> s = field_stats(p, 1000, Vec<2, double>{{0, -9.81}});
+    Particles<2> p = empty_particles<2>();
+    const std::size_t a = add_fluid_particle<2>(p, {{1, 2}}, {{3, 4}}, 2, 1010);  // |v| = 5
+    add_fluid_particle<2>(p, {{0, -1}}, {{0, 1}}, 0.5, 990);
+    vector_field<2>(p.fluid, "velocity_half").set(a, {{30, 40}});
+    p.fluid.scalar("density_half")[a] = 2000;
+    const FieldStats<2> s = field_stats<2>(p.fluid, 1000, Vec<2, double>{{0, -9.81}});
     EXPECT_EQ(s.fluid_count, 2u);
     EXPECT_DOUBLE_EQ(s.total_mass, 2.5);
     EXPECT_DOUBLE_EQ(s.max_speed, 5);
@@ -260,13 +272,13 @@ TEST(FieldStats, SumsEnergiesOverFluidOnly) {
 }
 
 TEST(FieldStats, ThreeDimensionsAndBadDensity) {
-    ParticleSet<3> p;
-    p.add(Kind::fluid, {{0, 0, 3}}, {{1, 2, 2}}, 4, 1000);  // |v| = 3
-    const FieldStats<3> s = field_stats(p, 1000, Vec<3, double>{{0, 0, -10}});
+    Particles<3> p = empty_particles<3>();
+    add_fluid_particle<3>(p, {{0, 0, 3}}, {{1, 2, 2}}, 4, 1000);  // |v| = 3
+    const FieldStats<3> s = field_stats<3>(p.fluid, 1000, Vec<3, double>{{0, 0, -10}});
     EXPECT_DOUBLE_EQ(s.kinetic_energy, 18);
     EXPECT_DOUBLE_EQ(s.potential_energy, 120);
     EXPECT_DOUBLE_EQ(s.max_density_deviation, 0);
-    EXPECT_THROW(field_stats(p, 0, Vec<3, double>{}), InputError);
+    EXPECT_THROW(field_stats<3>(p.fluid, 0, Vec<3, double>{}), InputError);
 }
 
 }  // namespace

@@ -21,6 +21,8 @@
 #include "sphcast/output/csv.hpp"
 #include "sphcast/output/vti.hpp"
 #include "sphcast/output/voids_csv.hpp"
+#include "sphcast/physics/flow_fields.hpp"
+#include "sphcast/setup/particle_writer.hpp"
 
 #ifndef SPHCAST_SOURCE_DIR
 #error "SPHCAST_SOURCE_DIR must name the source tree (the project's CMake defines it for tests)"
@@ -39,16 +41,17 @@ using P = Vec<D, double>;
 template <int D>
 using Region = std::function<bool(const P<D>&)>;
 
+// Particle positions and volumes, as the grid's basic sample() takes them.
 template <int D>
-struct Particles {
+struct Cloud {
     std::vector<Vec<D>> x;
     std::vector<real> volume;
 };
 
 // Particles at shift + (i + 1/2) dp on every axis of [0, n dp)^D, those where keep holds.
 template <int D>
-Particles<D> lattice(double dp, int n, const Region<D>& keep, double shift = 0) {
-    Particles<D> p;
+Cloud<D> lattice(double dp, int n, const Region<D>& keep, double shift = 0) {
+    Cloud<D> p;
     std::array<int, D> i{};
     while (true) {
         P<D> x;
@@ -86,7 +89,7 @@ OccupancyGrid<D> unit_box(double dp, const Region<D>& cavity = everywhere<D>) {
 }
 
 template <int D>
-void sample(OccupancyGrid<D>& g, double time, const Particles<D>& p, double dp) {
+void sample(OccupancyGrid<D>& g, double time, const Cloud<D>& p, double dp) {
     g.sample(time, p.x, p.volume, h_over_dp * dp);
 }
 
@@ -122,7 +125,7 @@ TEST(Occupancy2D, FullSquareIsFullIntoItsCorners) {
 
 TEST(Occupancy2D, EmptyCavityIsOneUnventedPocketWithoutMetal) {
     auto g = unit_box<2>(0.05);
-    sample(g, 0.0, Particles<2>{}, 0.05);
+    sample(g, 0.0, Cloud<2>{}, 0.05);
     EXPECT_EQ(g.fill_fraction(), 0.0);
     const auto v = g.voids();
     ASSERT_EQ(v.size(), 1u);
@@ -170,7 +173,7 @@ TEST(Occupancy2D, HoleInFilledSquareIsOneTrappedPocket) {
 
 // Full square but for a pocket 0.3 wide and 0.2 deep under the top wall: of its boundary,
 // 15 faces touch the wall and 10 + 10 + 15 touch metal.
-Particles<2> pocket_under_top_wall(double dp) {
+Cloud<2> pocket_under_top_wall(double dp) {
     return lattice<2>(dp, 50, [](const P<2>& x) { return !(x[1] > 0.8 && x[0] > 0.3 && x[0] < 0.6); });
 }
 
@@ -290,7 +293,7 @@ TEST(Occupancy2D, LastToFillOfEverythingIsTheWholeCavity) {
 // ---- determinism and input checks ------------------------------------------------------
 
 // A jittered lattice, so that the kernel sums are not symmetric and rounding would show.
-Particles<3> jittered_cube_with_bubble(double dp) {
+Cloud<3> jittered_cube_with_bubble(double dp) {
     auto p = lattice<3>(dp, 25, [](const P<3>& x) { return dist<3>(x, filled<3>(0.5)) >= 0.25; });
     unsigned state = 12345;
     for (auto& x : p.x)
@@ -301,7 +304,7 @@ Particles<3> jittered_cube_with_bubble(double dp) {
     return p;
 }
 
-OccupancyGrid<3> sampled_with_threads(int threads, const Particles<3>& p, double dp) {
+OccupancyGrid<3> sampled_with_threads(int threads, const Cloud<3>& p, double dp) {
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
     auto g = unit_box<3>(dp, [](const P<3>& x) { return x[0] + x[1] < 1.7; });
@@ -328,14 +331,26 @@ TEST(Occupancy3D, SameResultWithOneAndTwoThreads) {
     }
 }
 
-TEST(Occupancy2D, ParticleSetSampleUsesMetalParticlesOnly) {
+// The run's particles: the melt and the inlet set carry metal, the walls do not. The lower
+// half of the box is fluid below y = 0.25 and inlet particles above it, the upper half walls.
+TEST(Occupancy2D, ParticlesSampleUsesFluidAndInletGroupsOnly) {
     const double dp = 0.05;
-    const auto lower = lattice<2>(dp, 20, [](const P<2>& x) { return x[1] < 0.5; });
-    const auto upper = lattice<2>(dp, 20, [](const P<2>& x) { return x[1] > 0.5; });
+    const auto fluid = lattice<2>(dp, 20, [](const P<2>& x) { return x[1] < 0.25; });
+    const auto inlet = lattice<2>(dp, 20, [](const P<2>& x) { return x[1] > 0.25 && x[1] < 0.5; });
+    const auto walls = lattice<2>(dp, 20, [](const P<2>& x) { return x[1] > 0.5; });
     const real rho = 1000, m = static_cast<real>(rho * dp * dp);
-    ParticleSet<2> p;
-    for (const auto& x : lower.x) p.add(Kind::fluid, x, Vec<2>{}, m, rho);
-    for (const auto& x : upper.x) p.add(Kind::wall, x, Vec<2>{}, m, rho);
+    Particles<2> p;
+    declare_flow_fields(p, FlowFieldOptions{});
+    for (const auto& x : fluid.x) add_fluid_particle<2>(p, x, Vec<2>{}, m, rho);
+    for (const auto& x : inlet.x) {
+        const std::size_t k = p.inlet.append();
+        vector_field<2>(p.inlet, "position").set(k, x);
+        p.inlet.scalar("mass")[k] = m;
+        p.inlet.scalar("density")[k] = rho;
+        p.inlet.scalar("control_row")[k] = real(k % 2);  // control and virtual rows alike
+    }
+    for (const auto& x : walls.x) add_wall_particle<2>(p, x, m, rho, Vec<2>{{0, -1}}, 0);
+    ASSERT_GT(p.inlet.size(), 0u);
     auto g = unit_box<2>(dp);
     g.sample(0.0, p, h_over_dp * dp);
     EXPECT_NEAR(g.fill_fraction(), 0.5, 0.01);

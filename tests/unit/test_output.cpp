@@ -27,6 +27,7 @@
 #include "sphcast/output/memory.hpp"
 #include "sphcast/output/pvd.hpp"
 #include "sphcast/output/vtu.hpp"
+#include "sphcast/physics/flow_fields.hpp"
 
 #ifndef SPHCAST_SOURCE_DIR
 #error "SPHCAST_SOURCE_DIR must name the source tree (the project's CMake defines it for tests)"
@@ -101,44 +102,72 @@ VtkView read_with_vtk(const fs::path& file) {
     return view;
 }
 
-// Distinct values in every field, with ids that differ from the index as after a cell sort.
+// Particles of all kinds (by index: fluid, wall, inlet virtual, inlet control) in the groups
+// of the paper's scheme, with distinct values in every field and ids that differ from the
+// index as after a cell sort; `kind` is what the VTU's "kind" array must hold.
 template <int D>
-ParticleSet<D> sample_particles(std::size_t n) {
-    ParticleSet<D> p;
+struct Sample {
+    Particles<D> p;
+    std::vector<double> kind;
+};
+
+template <int D>
+Sample<D> sample_particles(std::size_t n) {
+    Sample<D> s;
+    Particles<D>& p = s.p;
+    declare_flow_fields(p, FlowFieldOptions{});
+    std::vector<double> fluid_kinds, inlet_kinds, wall_kinds;
     for (std::size_t i = 0; i < n; ++i) {
         Vec<D> x, v;
         for (int a = 0; a < D; ++a) {
             x[a] = 0.25f * i + 0.001f * (a + 1);
             v[a] = -1.5f * i + 0.1f * a;
         }
-        const std::size_t k = p.add(static_cast<Kind>(i % 4), x, v, 0.01f * (i + 1), 1000.0f + 3.3f * i);
-        p.pressure[k] = 101325.0f + 17.7f * i;
-        p.velocity_half[k] = Vec<D>::zero();  // must not be the velocity written
-        p.id[k] = static_cast<std::uint32_t>(1000 + 7 * (n - i));
+        const Kind kind = static_cast<Kind>(i % 4);
+        ParticleGroup& g = kind == Kind::fluid ? p.fluid : kind == Kind::wall ? p.wall : p.inlet;
+        (kind == Kind::fluid ? fluid_kinds : kind == Kind::wall ? wall_kinds : inlet_kinds).push_back(double(kind));
+        const std::size_t k = g.append();
+        vector_field<D>(g, "position").set(k, x);
+        vector_field<D>(g, "velocity").set(k, v);
+        g.scalar("mass")[k] = 0.01f * (i + 1);
+        g.scalar("density")[k] = 1000.0f + 3.3f * i;
+        g.scalar("pressure")[k] = 101325.0f + 17.7f * i;
+        integer_field<std::uint32_t>(g, "id")[k] = static_cast<std::uint32_t>(1000 + 7 * (n - i));
+        if (kind == Kind::fluid) vector_field<D>(g, "velocity_half").set(k, Vec<D>::zero());  // must not be the velocity written
+        if (kind == Kind::wall) vector_field<D>(g, "wall_normal").set(k, v);                    // not an output field
+        if (kind == Kind::inlet_control) g.scalar("control_row")[k] = 1;
     }
-    return p;
+    p.next_id = std::uint32_t(1000 + 7 * (n + 1));
+    for (const auto* k : {&fluid_kinds, &inlet_kinds, &wall_kinds}) s.kind.insert(s.kind.end(), k->begin(), k->end());
+    return s;
 }
 
-// The padded 3-component form VTK should report for a field of D-vectors.
+// A field over the groups in VTU order (fluid, inlet, walls) as VTK should report it: D-vectors
+// padded to 3 components; zeros for the particles of a group that lacks the field.
 template <int D>
-std::vector<double> as_xyz(const std::vector<Vec<D>>& v) {
+std::vector<double> in_vtu_order(const Particles<D>& p, const std::string& name, int components) {
     std::vector<double> out;
-    for (const auto& x : v)
-        for (int a = 0; a < 3; ++a) out.push_back(a < D ? x[a] : 0.0);
-    return out;
-}
-
-template <typename T>
-std::vector<double> as_doubles(const std::vector<T>& v) {
-    std::vector<double> out;
-    for (const T& x : v) out.push_back(static_cast<double>(x));
+    p.for_each_group([&](const ParticleGroup& g) {
+        const bool has = g.has(name);
+        for (std::size_t i = 0; i < g.size(); ++i)
+            for (int k = 0; k < (components == D ? 3 : components); ++k) {
+                double x = 0;
+                if (has && k < components) {
+                    const Column& c = g.column(g.id(name), k);
+                    x = g.spec(g.id(name)).type == FieldType::u32 ? double(c.as<std::uint32_t>()[i]) : double(c.as<float>()[i]);
+                }
+                out.push_back(x);
+            }
+    });
     return out;
 }
 
 template <int D>
 void expect_vtk_reads_back(std::size_t n) {
     TempDir dir;
-    const ParticleSet<D> p = sample_particles<D>(n);
+    const Sample<D> s = sample_particles<D>(n);
+    const Particles<D>& p = s.p;
+    ASSERT_EQ(p.size(), n);
     const double time = 0.1;  // not a float: checks TimeValue is stored as Float64
     write_vtu(dir / "snap.vtu", p, time);
     EXPECT_EQ(dir.names(), std::vector<std::string>{"snap.vtu"});
@@ -149,13 +178,13 @@ void expect_vtk_reads_back(std::size_t n) {
     EXPECT_EQ(v.cell_types, std::vector<double>(n, 1.0));  // VTK_VERTEX
     EXPECT_EQ(v.components.at("Points"), 3);
     EXPECT_EQ(v.components.at("velocity"), 3);
-    EXPECT_EQ(v.arrays.at("Points"), as_xyz<D>(p.position));
-    EXPECT_EQ(v.arrays.at("velocity"), as_xyz<D>(p.velocity));
-    EXPECT_EQ(v.arrays.at("pressure"), as_doubles(p.pressure));
-    EXPECT_EQ(v.arrays.at("density"), as_doubles(p.density));
-    EXPECT_EQ(v.arrays.at("mass"), as_doubles(p.mass));
-    EXPECT_EQ(v.arrays.at("kind"), as_doubles(p.kind));
-    EXPECT_EQ(v.arrays.at("id"), as_doubles(p.id));
+    EXPECT_EQ(v.arrays.at("Points"), in_vtu_order(p, "position", D));
+    EXPECT_EQ(v.arrays.at("velocity"), in_vtu_order(p, "velocity", D));
+    EXPECT_EQ(v.arrays.at("pressure"), in_vtu_order(p, "pressure", 1));
+    EXPECT_EQ(v.arrays.at("density"), in_vtu_order(p, "density", 1));
+    EXPECT_EQ(v.arrays.at("mass"), in_vtu_order(p, "mass", 1));
+    EXPECT_EQ(v.arrays.at("kind"), s.kind);
+    EXPECT_EQ(v.arrays.at("id"), in_vtu_order(p, "id", 1));
     EXPECT_EQ(v.arrays.size(), 7u);
     EXPECT_EQ(v.fields.at("TimeValue"), std::vector<double>{time});
 }
@@ -239,10 +268,51 @@ TEST(OutputVtu, VtkReadsBack3D) { expect_vtk_reads_back<3>(5); }
 
 TEST(OutputVtu, VtkReadsEmptySet) { expect_vtk_reads_back<3>(0); }
 
-TEST(OutputVtu, ShortFieldIsRejected) {
-    ParticleSet<2> p = sample_particles<2>(3);
-    p.density.pop_back();
-    EXPECT_THROW(vtu_document(p, 0.0), std::logic_error);
+// A group's columns cannot differ in length, so what can go wrong is a field missing from
+// the snapshot: every output field of every group reaches it, a field one group lacks with
+// zeros for that group's particles, and no field that is not for output.
+TEST(OutputVtu, EveryGroupsOutputFieldsAreWritten) {
+    TempDir dir;
+    Sample<2> s = sample_particles<2>(9);
+    Particles<2>& p = s.p;
+    p.fluid.declare({"temperature", FieldType::f32, 1, FieldRole::state, true, ""});
+    p.wall.declare({"heat_flux", FieldType::f32, 2, FieldRole::derived, true, ""});
+    for (std::size_t i = 0; i < p.fluid.size(); ++i) p.fluid.scalar("temperature")[i] = 600.0f + 1.5f * i;
+    for (std::size_t i = 0; i < p.wall.size(); ++i) vector_field<2>(p.wall, "heat_flux").set(i, {{-3.0f * i, 2.0f + i}});
+    ASSERT_TRUE(p.fluid.size() > 0 && p.inlet.size() > 0 && p.wall.size() > 0);
+    write_vtu(dir / "snap.vtu", p, 0.0);
+
+    const VtkView v = read_with_vtk(dir / "snap.vtu");
+    std::size_t outputs = 0;
+    p.for_each_group([&](const ParticleGroup& g) {
+        for (const FieldSpec& f : g.fields()) {
+            const std::string name = f.name == "position" ? "Points" : f.name;
+            if (!f.output) {
+                EXPECT_EQ(v.arrays.count(name), 0u) << g.name() << "." << f.name << " is not an output field";
+                continue;
+            }
+            ++outputs;
+            ASSERT_EQ(v.arrays.count(name), 1u) << g.name() << "." << f.name << " is missing";
+            EXPECT_EQ(v.arrays.at(name), in_vtu_order(p, f.name, f.components)) << name;
+        }
+    });
+    EXPECT_EQ(outputs, 3u * 6 + 2);  // position, velocity, density, pressure, mass, id of each group, and the two above
+    EXPECT_EQ(v.components.at("temperature"), 1);
+    EXPECT_EQ(v.components.at("heat_flux"), 3);
+    // The values as written, not only as the writer's own ordering gives them back.
+    const std::vector<double>& t = v.arrays.at("temperature");
+    ASSERT_EQ(t.size(), p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(t[i], i < p.fluid.size() ? 600.0f + 1.5f * i : 0.0) << i;
+    const std::vector<double>& q = v.arrays.at("heat_flux");
+    const std::size_t first_wall = p.fluid.size() + p.inlet.size();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const bool wall = i >= first_wall;
+        const double k = double(i - (wall ? first_wall : 0));
+        EXPECT_EQ(q[3 * i], wall ? -3.0f * float(k) : 0.0) << i;
+        EXPECT_EQ(q[3 * i + 1], wall ? 2.0f + float(k) : 0.0) << i;
+        EXPECT_EQ(q[3 * i + 2], 0.0) << i;
+    }
+    EXPECT_EQ(v.arrays.size(), 9u);
 }
 
 TEST(OutputPvd, VtkLoadsEveryListedSnapshot) {
@@ -252,7 +322,7 @@ TEST(OutputPvd, VtkLoadsEveryListedSnapshot) {
     const std::vector<std::string> files = {"snapshots/s0.vtu", "snapshots/s1.vtu", "snapshots/a&b <1>.vtu"};
     PvdIndex index;
     for (std::size_t k = 0; k < times.size(); ++k) {
-        write_vtu(dir / files[k], sample_particles<2>(k + 2), times[k]);
+        write_vtu(dir / files[k], sample_particles<2>(k + 2).p, times[k]);
         index.add(times[k], files[k]);
         index.write(dir / "run.pvd");
     }

@@ -1,7 +1,8 @@
 // Checkpoint and resume: a run stopped and resumed gives bit-identical particles to one that
-// was not; damaged or foreign checkpoints are refused; SIGINT stops a run with a checkpoint;
-// the run guard names what went wrong and an unstable run exits 1 keeping its checkpoint; the
-// live progress line on a terminal; a long inlet run keeps memory flat and mass exact (soak).
+// was not; damaged or foreign checkpoints (another case, particle groups with other fields)
+// are refused; SIGINT stops a run with a checkpoint; the run guard names what went wrong and
+// an unstable run exits 1 keeping its checkpoint; the live progress line on a terminal; a
+// long inlet run keeps memory flat and mass exact (soak).
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -9,7 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <numeric>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -17,16 +18,19 @@
 #include <unistd.h>
 
 #include "sphcast/case/reader.hpp"
+#include "sphcast/core/archive.hpp"
 #include "sphcast/core/error.hpp"
 #include "sphcast/output/csv.hpp"
 #include "sphcast/output/memory.hpp"
 #include "sphcast/run/runner.hpp"
 #include "sphcast/run/checkpoint_file.hpp"
 #include "sphcast/run/run_guard.hpp"
-#include "sphcast/run/simulation.hpp"
 #include "sphcast/setup/box_setup.hpp"
 #include "sphcast/setup/inlet_setup.hpp"
+#include "sphcast/setup/solver_config.hpp"
+#include "sphcast/solver/simulation.hpp"
 
+#include "../support/kept_fields.hpp"
 #include "../support/temp_dir.hpp"
 
 namespace {
@@ -60,10 +64,22 @@ inlet: {shape: segment, centre: [0, 0.005], normal: [1, 0], width: 0.009, veloci
 
 Case channel(const std::vector<std::string>& overrides = {}) { return read_case_text(channel_yaml, "channel.yaml", overrides); }
 
-Simulation<2> fresh_simulation(const Case& c) {
+// The channel's Simulation; `extra` is declared on the fluid group besides the scheme's fields.
+Simulation<2> fresh_simulation(const Case& c, const std::optional<FieldSpec>& extra = std::nullopt) {
     sphcast::Setup<2> setup = build_box_setup<2>(c);
+    if (extra) setup.particles.fluid.declare(*extra);
     auto inlet = place_inlet<2>(c, inlet_shape_of<2>(c), setup.particles);
-    return Simulation<2>(c, std::move(setup.particles), setup.domain, std::move(inlet));
+    return Simulation<2>(solver_config_of(c), std::move(setup.particles), setup.domain, std::move(inlet));
+}
+
+void save(Simulation<2>& sim, BinaryWriter& out) {
+    Saver s(out);
+    sim.archive(s);
+}
+
+void load(Simulation<2>& sim, BinaryReader& in) {
+    Loader l(in);
+    sim.archive(l);
 }
 
 void run_steps(Simulation<2>& sim, int n) {
@@ -79,30 +95,6 @@ std::string read_bytes(const fs::path& path) {
 
 void write_bytes(const fs::path& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
-// Every field of a, reordered by id, is bit for bit the same as b's.
-void expect_identical(const ParticleSet<2>& a, const ParticleSet<2>& b) {
-    ASSERT_EQ(a.size(), b.size());
-    ASSERT_EQ(a.next_id, b.next_id);
-    auto order = [](const ParticleSet<2>& p) {
-        std::vector<std::size_t> o(p.size());
-        std::iota(o.begin(), o.end(), 0);
-        std::sort(o.begin(), o.end(), [&](std::size_t i, std::size_t j) { return p.id[i] < p.id[j]; });
-        return o;
-    };
-    const auto oa = order(a), ob = order(b);
-    std::vector<std::string> fa, fb;
-    auto gather = [](const ParticleSet<2>& p, const std::vector<std::size_t>& o, std::vector<std::string>& out) {
-        p.for_each_field([&](const auto& field) {
-            std::string bytes;
-            for (std::size_t i : o) bytes.append(reinterpret_cast<const char*>(&field[i]), sizeof(field[i]));
-            out.push_back(bytes);
-        });
-    };
-    gather(a, oa, fa);
-    gather(b, ob, fb);
-    for (std::size_t f = 0; f < fa.size(); ++f) EXPECT_TRUE(fa[f] == fb[f]) << "field " << f << " differs";
-}
-
 TEST(Restart, ResumedSimulationIsBitIdentical) {
     const Case c = channel();
     Simulation<2> whole = fresh_simulation(c);
@@ -114,22 +106,25 @@ TEST(Restart, ResumedSimulationIsBitIdentical) {
         Simulation<2> first = fresh_simulation(c);
         run_steps(first, 60);
         BinaryWriter out;
-        first.save(out);
+        save(first, out);
         write_checkpoint(file, c, out);
     }
     Simulation<2> resumed = fresh_simulation(c);
     BinaryReader in = read_checkpoint(file, c);
-    resumed.load(in);
+    load(resumed, in);
     EXPECT_TRUE(in.at_end());
     run_steps(resumed, 90);
 
     ASSERT_GT(whole.inlet()->particles_spawned(), 0u);
-    expect_identical(whole.particles(), resumed.particles());
+    // The same particles in the same order (the cell sort of the same state), every kept
+    // field bit for bit.
+    test::expect_kept_fields_identical(whole.particles(), resumed.particles(), test::Pairing::by_index);
     EXPECT_EQ(whole.time(), resumed.time());
     EXPECT_EQ(whole.steps(), resumed.steps());
     EXPECT_EQ(whole.last_dt(), resumed.last_dt());
     EXPECT_EQ(whole.max_density_deviation(), resumed.max_density_deviation());
     EXPECT_EQ(whole.outflow_mass(), resumed.outflow_mass());
+    EXPECT_EQ(whole.outflow_particles(), resumed.outflow_particles());
     EXPECT_EQ(whole.inlet()->travel(), resumed.inlet()->travel());
     EXPECT_EQ(whole.inlet()->particles_spawned(), resumed.inlet()->particles_spawned());
     EXPECT_EQ(whole.inlet()->injected_kinetic_energy(), resumed.inlet()->injected_kinetic_energy());
@@ -143,21 +138,36 @@ TEST(Restart, DamagedOrForeignCheckpointIsRefused) {
     Simulation<2> sim = fresh_simulation(c);
     run_steps(sim, 5);
     BinaryWriter out;
-    sim.save(out);
+    save(sim, out);
     write_checkpoint(file, c, out);
     const std::string good = read_bytes(file);
 
-    auto message = [&](const Case& k) {
+    auto message = [&](const Case& k, const std::optional<FieldSpec>& extra = std::nullopt) {
         try {
-            Simulation<2> s = fresh_simulation(k);
+            Simulation<2> s = fresh_simulation(k, extra);
             BinaryReader in = read_checkpoint(file, k);
-            s.load(in);
+            load(s, in);
         } catch (const InputError& e) {
             return std::string(e.what());
         }
         return std::string("no error");
     };
     EXPECT_TRUE(has_all(message(channel({"fluid.max_velocity=2"})), {"another case"}));
+
+    // The same case, but a build whose melt carries one more kept field (a temperature): the
+    // checkpoint's field list is not this build's, and the message names both lists.
+    const FieldSpec temperature{"temperature", FieldType::f32, 1, FieldRole::state, true, ""};
+    auto listed = [](const std::vector<std::string>& names) {
+        std::string s = "[";
+        for (const auto& n : names) s += (s.size() > 1 ? ", " : "") + n;
+        return s + "]";
+    };
+    const std::vector<std::string> saved = test::kept_field_names(sim.particles().fluid);
+    std::vector<std::string> declared = saved;
+    declared.push_back("temperature");
+    EXPECT_TRUE(has_all(message(c, temperature), {"particle group 'fluid'", "saved with the fields " + listed(saved),
+                                                  "declares " + listed(declared)}));
+    EXPECT_EQ(message(c), "no error");  // while the scheme's own groups load it
 
     write_bytes(file, good.substr(0, good.size() / 2));
     EXPECT_TRUE(has_all(message(c), {"truncated or corrupt"}));
@@ -179,24 +189,26 @@ TEST(RunGuard, NamesTheProblemTimeAndFix) {
     sphcast::Setup<2> setup = build_box_setup<2>(c);
     auto inlet = place_inlet<2>(c, inlet_shape_of<2>(c), setup.particles);
     RunGuard<2> guard(c, setup.particles);
-    Simulation<2> sim(c, std::move(setup.particles), setup.domain, std::move(inlet));
+    Simulation<2> sim(solver_config_of(c), std::move(setup.particles), setup.domain, std::move(inlet));
     run_steps(sim, 40);
     EXPECT_NO_THROW(guard.check(sim));
     auto message = [&] {
         try { guard.check(sim); } catch (const RunError& e) { return std::string(e.what()); }
         return std::string("no error");
     };
-    std::size_t i = 0;
-    while (!is_fluid(sim.particles().kind[i])) ++i;
-    const real rho = sim.particles().density[i];
-    sim.particles().density[i] = real(1.8 * c.density);
-    EXPECT_TRUE(has_all(message(), {"density deviates 80", "at t = ", "fluid.max_velocity"}));
-    sim.particles().density[i] = rho;
-    sim.particles().velocity[i][1] = std::numeric_limits<real>::quiet_NaN();
-    EXPECT_TRUE(has_all(message(), {"not finite", "cfl_factor"}));
-    sim.particles().velocity[i][1] = 0;
-    sim.particles().position[i][1] = 5;
-    EXPECT_TRUE(has_all(message(), {"left the domain"}));
+    ParticleGroup& fluid = sim.particles().fluid;
+    ASSERT_FALSE(fluid.empty());
+    const std::size_t i = 0;
+    const std::string particle = "particle " + std::to_string(integer_field<std::uint32_t>(fluid, "id")[i]) + " at (";
+    const real rho = fluid.scalar("density")[i];
+    fluid.scalar("density")[i] = real(1.8 * c.density);
+    EXPECT_TRUE(has_all(message(), {"density deviates 80", "at t = ", particle, "fluid.max_velocity"}));
+    fluid.scalar("density")[i] = rho;
+    vector_field<2>(fluid, "velocity").c[1][i] = std::numeric_limits<real>::quiet_NaN();
+    EXPECT_TRUE(has_all(message(), {"not finite", particle, "cfl_factor"}));
+    vector_field<2>(fluid, "velocity").c[1][i] = 0;
+    vector_field<2>(fluid, "position").c[1][i] = 5;
+    EXPECT_TRUE(has_all(message(), {"left the domain", particle}));
 }
 
 // The CLI: shell command's exit status.

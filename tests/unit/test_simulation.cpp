@@ -9,12 +9,16 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "sphcast/case/reader.hpp"
-#include "sphcast/run/simulation.hpp"
 #include "sphcast/setup/box_setup.hpp"
+#include "sphcast/setup/solver_config.hpp"
+#include "sphcast/solver/simulation.hpp"
+
+#include "../support/kept_fields.hpp"
 
 namespace sphcast {
 namespace {
@@ -51,30 +55,31 @@ struct Tank {
 template <int D>
 struct CaseRun {
     Case c;
-    ParticleSet<D> initial;
-    ParticleSet<D> final;
-    std::vector<std::size_t> initial_at, final_at;  // index of each id
+    Particles<D> initial;
+    Particles<D> final;
     double time = 0;
     std::size_t steps = 0;
 };
 
-std::vector<std::size_t> index_by_id(const std::vector<std::uint32_t>& id) {
-    std::vector<std::size_t> at(id.size());
-    for (std::size_t k = 0; k < id.size(); ++k) at[id[k]] = k;
+// Index of each id in a group.
+std::map<std::uint32_t, std::size_t> index_by_id(const ParticleGroup& g) {
+    const std::uint32_t* id = integer_field<std::uint32_t>(g, "id");
+    std::map<std::uint32_t, std::size_t> at;
+    for (std::size_t k = 0; k < g.size(); ++k) at[id[k]] = k;
     return at;
 }
 
 // Runs `steps` steps with `threads` OpenMP threads; `each_step` sees the state after each one.
 template <int D>
 CaseRun<D> run_case(const std::string& yaml, int steps, int threads,
-                const std::function<void(const ParticleSet<D>&)>& each_step = {}) {
+                    const std::function<void(const Particles<D>&)>& each_step = {}) {
     CaseRun<D> r;
     r.c = read_case_text(yaml, "test_simulation.yaml");
     const Setup<D> setup = build_box_setup<D>(r.c);
     r.initial = setup.particles;
     const int saved = omp_get_max_threads();
     omp_set_num_threads(threads);
-    Simulation<D> sim(r.c, setup.particles, setup.domain);
+    Simulation<D> sim(solver_config_of(r.c), setup.particles, setup.domain);
     for (int s = 0; s < steps; ++s) {
         sim.step(r.c.end_time);
         if (each_step) each_step(sim.particles());
@@ -84,46 +89,55 @@ CaseRun<D> run_case(const std::string& yaml, int steps, int threads,
     r.final = sim.particles();
     r.time = sim.time();
     r.steps = sim.steps();
-    r.initial_at = index_by_id(r.initial.id);
-    r.final_at = index_by_id(r.final.id);
     return r;
 }
 
-template <int D>
-double total_mass(const ParticleSet<D>& p) {
+double total_mass(const ParticleGroup& g) {
+    const float* mass = g.scalar_data("mass");
     double m = 0;
-    for (real x : p.mass) m += x;  // equal floats: the double sum is exact in any order
+    for (std::size_t i = 0; i < g.size(); ++i) m += mass[i];  // equal floats: the double sum is exact in any order
     return m;
 }
 
+// Every group keeps its particles (no particle changes group) and each its mass.
 template <int D>
 void expect_mass_conserved(const CaseRun<D>& r) {
     ASSERT_EQ(r.final.size(), r.initial.size());
-    EXPECT_EQ(r.final.count(Kind::fluid), r.initial.count(Kind::fluid));
-    EXPECT_EQ(total_mass(r.final), total_mass(r.initial));
-    for (std::size_t id = 0; id < r.initial.size(); ++id) {
-        EXPECT_EQ(r.final.mass[r.final_at[id]], r.initial.mass[r.initial_at[id]]) << "id " << id;
-        EXPECT_EQ(r.final.kind[r.final_at[id]], r.initial.kind[r.initial_at[id]]) << "id " << id;
-    }
+    auto group = [](const ParticleGroup& initial, const ParticleGroup& final) {
+        ASSERT_EQ(final.size(), initial.size()) << initial.name();
+        EXPECT_EQ(total_mass(final), total_mass(initial)) << initial.name();
+        const auto final_at = index_by_id(final);
+        const std::uint32_t* id = integer_field<std::uint32_t>(initial, "id");
+        const float *m0 = initial.scalar_data("mass"), *m1 = final.scalar_data("mass");
+        for (std::size_t i = 0; i < initial.size(); ++i) {
+            const auto it = final_at.find(id[i]);
+            ASSERT_NE(it, final_at.end()) << initial.name() << " id " << id[i] << " left its group";
+            EXPECT_EQ(m1[it->second], m0[i]) << initial.name() << " id " << id[i];
+        }
+    };
+    group(r.initial.fluid, r.final.fluid);
+    group(r.initial.inlet, r.final.inlet);
+    group(r.initial.wall, r.final.wall);
 }
 
 // Checks after every step that each fluid particle is finite and inside the tank, more than
 // dp/4 from the first wall row (a particle that close has gone through the Eq. 9 repulsion;
 // the closest seen is 0.78 dp); records the largest x reached, to show the front hit the far wall.
 template <int D>
-std::function<void(const ParticleSet<D>&)> inside_tank(const Tank<D>& tank, int open_axis, double dp, double& max_x) {
-    return [&tank, open_axis, dp, &max_x](const ParticleSet<D>& p) {
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            if (!is_fluid(p.kind[i])) continue;
+std::function<void(const Particles<D>&)> inside_tank(const Tank<D>& tank, int open_axis, double dp, double& max_x) {
+    return [&tank, open_axis, dp, &max_x](const Particles<D>& p) {
+        const VectorRef<D> x = vector_field<D>(p.fluid, "position");
+        const std::uint32_t* id = integer_field<std::uint32_t>(p.fluid, "id");
+        for (std::size_t i = 0; i < p.fluid.size(); ++i) {
             for (int a = 0; a < D; ++a) {
-                const double x = p.position[i][a];
-                ASSERT_TRUE(std::isfinite(x)) << "fluid id " << p.id[i];
-                ASSERT_GT(x, tank.lo[a] + dp / 4) << "fluid id " << p.id[i] << " at the -" << a << " wall";
+                const double xa = x.c[a][i];
+                ASSERT_TRUE(std::isfinite(xa)) << "fluid id " << id[i];
+                ASSERT_GT(xa, tank.lo[a] + dp / 4) << "fluid id " << id[i] << " at the -" << a << " wall";
                 if (a != open_axis) {
-                    ASSERT_LT(x, tank.hi[a] - dp / 4) << "fluid id " << p.id[i] << " at the +" << a << " wall";
+                    ASSERT_LT(xa, tank.hi[a] - dp / 4) << "fluid id " << id[i] << " at the +" << a << " wall";
                 }
             }
-            max_x = std::max(max_x, double(p.position[i][0]));
+            max_x = std::max(max_x, double(x.c[0][i]));
         }
     };
 }
@@ -133,7 +147,7 @@ TEST(SimulationDamBreak, MassConservedAndFluidStaysInTank2D) {
     double max_x = 0;
     const CaseRun<2> r = run_case<2>(dam_2d, 1300, 1, inside_tank<2>(tank, 1, 0.004, max_x));
     expect_mass_conserved(r);
-    EXPECT_GT(r.initial.count(Kind::fluid), 400u);
+    EXPECT_GT(r.initial.fluid.size(), 400u);
     EXPECT_GT(max_x, 0.16 - 0.004) << "the front never reached the far wall by t = " << r.time;  // t = 0.12 s
 }
 
@@ -142,28 +156,25 @@ TEST(SimulationDamBreak, MassConservedAndFluidStaysInTank3D) {
     double max_x = 0;
     const CaseRun<3> r = run_case<3>(dam_3d, 200, 1, inside_tank<3>(tank, 2, 0.01, max_x));
     expect_mass_conserved(r);
-    EXPECT_GT(r.initial.count(Kind::fluid), 90u);
+    EXPECT_GT(r.initial.fluid.size(), 90u);
 }
 
 // Each particle's sums run over its own neighbours in a fixed order and the reductions are
-// min/max, so 1 and 2 threads must agree bit for bit (MLS every 30 steps included).
+// min/max, so 1 and 2 threads must agree bit for bit (MLS every 30 steps included) in every
+// kept field of every group.
 template <int D>
 void expect_thread_count_independent(const std::string& yaml, int steps) {
     const CaseRun<D> one = run_case<D>(yaml, steps, 1), two = run_case<D>(yaml, steps, 2);
     ASSERT_EQ(one.final.size(), two.final.size());
     EXPECT_EQ(one.time, two.time);
     EXPECT_EQ(one.steps, two.steps);
+    test::expect_kept_fields_identical(one.final, two.final, test::Pairing::by_id);
+    const auto initial_at = index_by_id(one.initial.fluid);
+    const VectorRef<D> x = vector_field<D>(one.final.fluid, "position"), x0 = vector_field<D>(one.initial.fluid, "position");
+    const std::uint32_t* id = integer_field<std::uint32_t>(one.final.fluid, "id");
     std::size_t moved = 0;
-    for (std::size_t id = 0; id < one.final.size(); ++id) {
-        const std::size_t i = one.final_at[id], j = two.final_at[id];
-        EXPECT_EQ(one.final.position[i], two.final.position[j]) << "id " << id;
-        EXPECT_EQ(one.final.velocity[i], two.final.velocity[j]) << "id " << id;
-        EXPECT_EQ(one.final.velocity_half[i], two.final.velocity_half[j]) << "id " << id;
-        EXPECT_EQ(one.final.density[i], two.final.density[j]) << "id " << id;
-        EXPECT_EQ(one.final.density_half[i], two.final.density_half[j]) << "id " << id;
-        moved += !(one.final.position[i] == one.initial.position[one.initial_at[id]]);
-    }
-    EXPECT_EQ(moved, one.final.count(Kind::fluid));  // the comparison is of a flow, not a still state
+    for (std::size_t i = 0; i < one.final.fluid.size(); ++i) moved += !(x[i] == x0[initial_at.at(id[i])]);
+    EXPECT_EQ(moved, one.final.fluid.size());  // the comparison is of a flow, not a still state
 }
 
 TEST(SimulationDeterminism, OneAndTwoThreadsAgreeBitForBit2D) { expect_thread_count_independent<2>(dam_2d, 300); }
@@ -189,21 +200,28 @@ std::string translating_block(const std::string& vector_zero, const std::string&
 template <int D>
 void expect_uniform_translation(const std::string& yaml, const Vec<D, double>& v0, double box, int steps) {
     const CaseRun<D> r = run_case<D>(yaml, steps, 1);
-    EXPECT_EQ(r.final.count(Kind::fluid), r.final.size());
+    EXPECT_EQ(r.final.fluid.size(), r.final.size());
+    EXPECT_EQ(r.final.fluid.size(), r.initial.fluid.size());
     EXPECT_GT(norm(v0) * r.time, box) << "the block should drift across the periodic boundary";
     const double speed = norm(v0);
     // Position: one float rounding of a coordinate below `box` per step.
     const double position_tol = 2.0 * steps * 6e-8 * box;
-    for (std::size_t id = 0; id < r.final.size(); ++id) {
-        const std::size_t i = r.final_at[id], k = r.initial_at[id];
+    const ParticleGroup &f = r.final.fluid, &f0 = r.initial.fluid;
+    const VectorRef<D> x = vector_field<D>(f, "position"), x0 = vector_field<D>(f0, "position");
+    const VectorRef<D> v = vector_field<D>(f, "velocity"), v_half = vector_field<D>(f, "velocity_half");
+    const float* density = f.scalar_data("density");
+    const std::uint32_t* id = integer_field<std::uint32_t>(f, "id");
+    const auto initial_at = index_by_id(f0);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        const std::size_t k = initial_at.at(id[i]);
         for (int a = 0; a < D; ++a) {
-            EXPECT_NEAR(r.final.velocity_half[i][a], v0[a], 1e-6 * speed) << "id " << id;
-            EXPECT_NEAR(r.final.velocity[i][a], v0[a], 1e-6 * speed) << "id " << id;
-            double drift = r.final.position[i][a] - (r.initial.position[k][a] + v0[a] * r.time);
+            EXPECT_NEAR(v_half.c[a][i], v0[a], 1e-6 * speed) << "id " << id[i];
+            EXPECT_NEAR(v.c[a][i], v0[a], 1e-6 * speed) << "id " << id[i];
+            double drift = x.c[a][i] - (x0.c[a][k] + v0[a] * r.time);
             drift -= box * std::round(drift / box);
-            EXPECT_NEAR(drift, 0.0, position_tol) << "id " << id << ", axis " << a;
+            EXPECT_NEAR(drift, 0.0, position_tol) << "id " << id[i] << ", axis " << a;
         }
-        EXPECT_NEAR(r.final.density[i], 1000.0, 1e-6 * 1000) << "id " << id;
+        EXPECT_NEAR(density[i], 1000.0, 1e-6 * 1000) << "id " << id[i];
     }
 }
 

@@ -20,9 +20,10 @@
 
 #include "sphcast/case/reader.hpp"
 #include "sphcast/geometry/gmsh_session.hpp"
-#include "sphcast/run/simulation.hpp"
 #include "sphcast/run/fill_monitor.hpp"
 #include "sphcast/setup/case_setup.hpp"
+#include "sphcast/setup/solver_config.hpp"
+#include "sphcast/solver/simulation.hpp"
 
 namespace {
 
@@ -55,7 +56,7 @@ void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, do
     const Cavity<3> cavity = *s.cavity;
     const double volume = cavity.measure, flow = c.inlet.velocity * s.inlet->shape().gate_measure;
     FillMonitor<3> fill(c, cavity);
-    Simulation<3> sim(c, std::move(s.particles), s.domain, std::move(s.inlet));
+    Simulation<3> sim(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet));
     std::size_t leaked = 0;
     std::vector<double> times, fills;
     const double fill_time = volume / flow;
@@ -83,9 +84,10 @@ void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, do
     EXPECT_NEAR(rate / expected_rate, 1.0, rate_bar);
     const Inlet<3>& in = *sim.inlet();
     EXPECT_NEAR((in.injected_volume() + in.travel() * in.shape().gate_measure) / (flow * sim.time()), 1.0, 1e-6);
+    const ParticleGroup& fluid = sim.particles().fluid;
+    const float* mass = fluid.scalar_data("mass");
     double inside = 0;
-    for (std::size_t i = 0; i < sim.particles().size(); ++i)
-        if (is_fluid(sim.particles().kind[i])) inside += sim.particles().mass[i];
+    for (std::size_t i = 0; i < fluid.size(); ++i) inside += mass[i];
     EXPECT_EQ(in.injected_mass(), inside);
     EXPECT_EQ(leaked, 0u);
 }

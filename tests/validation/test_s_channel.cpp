@@ -4,12 +4,14 @@
 // no particle crosses a wall, and the mass balance is exact.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "sphcast/case/reader.hpp"
-#include "sphcast/run/simulation.hpp"
 #include "sphcast/setup/case_setup.hpp"
+#include "sphcast/setup/solver_config.hpp"
+#include "sphcast/solver/simulation.hpp"
 
 namespace {
 
@@ -21,25 +23,27 @@ TEST(SChannel, FrontReachesTheLowerCurveOnTimeAndNothingLeaks) {
     CaseSetup<2> s = build_case_setup<2>(c);
     ASSERT_TRUE(s.cavity && s.inlet);
     const Cavity<2> cavity = *s.cavity;
-    Simulation<2> sim(c, std::move(s.particles), s.domain, std::move(s.inlet));
+    Simulation<2> sim(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet));
     double arrival = -1;
     std::size_t leaked = 0;
     while (sim.time() < 0.025) {
         sim.step(0.025);
         const auto& p = sim.particles();
         leaked += cavity.fluid_outside(p);
+        const VectorRef<2> x = vector_field<2>(p.fluid, "position");
         double front = -1;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (is_fluid(p.kind[i]) && double(p.position[i][1]) < 0.030) front = std::max(front, double(p.position[i][0]));  // the lower channel only
+        for (std::size_t i = 0; i < p.fluid.size(); ++i)
+            if (double(x.c[1][i]) < 0.030) front = std::max(front, double(x.c[0][i]));  // the lower channel only
         if (arrival < 0 && front >= 0.140) arrival = sim.time();
     }
     const double expected = 0.160 / 8.7;
     std::printf("front at x = 140 mm after %.2f ms (expected %.2f ms)\n", 1e3 * arrival, 1e3 * expected);
     EXPECT_NEAR(arrival / expected, 1.0, 0.10);
     EXPECT_EQ(leaked, 0u);
+    const ParticleGroup& fluid = sim.particles().fluid;
+    const float* mass = fluid.scalar_data("mass");
     double inside = 0;
-    for (std::size_t i = 0; i < sim.particles().size(); ++i)
-        if (is_fluid(sim.particles().kind[i])) inside += sim.particles().mass[i];
+    for (std::size_t i = 0; i < fluid.size(); ++i) inside += mass[i];
     EXPECT_EQ(sim.inlet()->injected_mass(), inside);
     EXPECT_GT(sim.inlet()->particles_spawned(), 600u);  // 8.7 m/s / 2 mm x 6 across x 25 ms = 652
 }
