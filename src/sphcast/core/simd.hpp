@@ -69,6 +69,16 @@ inline Pack sqrt_of(const Pack& x) { return stdx::sqrt(x); }
 inline float max_of(float a, float b) { return a > b ? a : b; }
 inline Pack max_of(const Pack& a, const Pack& b) { return stdx::max(a, b); }
 
+// For the few sums that must be carried in double (the MLS filter): f(l) for each lane l the
+// mask sets, and lane l of a value.
+template <class F> void for_each_lane(bool m, F&& f) { if (m) f(0); }
+template <class F> void for_each_lane(const PackMask& m, F&& f) {
+    for (int l = 0; l < pack_width; ++l)
+        if (m[l]) f(l);
+}
+inline float lane(float x, int) { return x; }
+inline float lane(const Pack& x, int l) { return x[l]; }
+
 // A per-lane sum or maximum folded to one float, in a fixed order (results do not depend on
 // the thread count).
 inline float total(float x) { return x; }

@@ -41,6 +41,8 @@ bool solve_moment_system(std::array<std::array<double, N>, N> A, std::array<doub
 }
 
 // Eqs. 19-20: A += V_j W_ij Abar_ij, with the offsets scaled by 1/h to keep A well scaled.
+// The MLS sums are carried in double, a lane at a time: in float a uniform block would no
+// longer keep a uniform density (and a uniform flow its velocity).
 struct MlsMoments {
     static constexpr bool needs_w = true;
     static constexpr unsigned reads = reads_mass | reads_density;
@@ -48,12 +50,14 @@ struct MlsMoments {
 
     template <int D, class R, class S>
     void pair(S& s, const Pair<D, R>& p, const FlowView<D>& j) const {
-        const R vw = p.of(j.mass) / p.of(j.density) * p.w;
-        std::array<R, D + 1> basis;
-        basis[0] = R(1);
-        for (int a = 0; a < D; ++a) basis[a + 1] = p.x_ij[a] * inv_h;
-        for (int r = 0; r <= D; ++r)
-            for (int c = r; c <= D; ++c) add_where(p.near, s.A[r][c], vw * basis[r] * basis[c]);
+        const R volume = p.of(j.mass) / p.of(j.density);
+        for_each_lane(p.near, [&](int l) {
+            const double vw = double(lane(volume, l)) * lane(p.w, l);
+            std::array<double, D + 1> basis{1.0};
+            for (int a = 0; a < D; ++a) basis[a + 1] = lane(p.x_ij[a], l) * inv_h;
+            for (int r = 0; r <= D; ++r)
+                for (int c = r; c <= D; ++c) s.A[r][c] += vw * basis[r] * basis[c];
+        });
     }
 };
 
@@ -64,13 +68,16 @@ struct MlsDensity {
     static constexpr bool needs_w = true;
     static constexpr unsigned reads = reads_mass;
     real inv_h = 1;
-    std::array<real, D + 1> beta{};  // Eq. 18
+    std::array<double, D + 1> beta{};  // Eq. 18
 
     template <class R, class S>
     void pair(S& s, const Pair<D, R>& p, const FlowView<D>& j) const {
-        R w_mls = beta[0];
-        for (int a = 0; a < D; ++a) w_mls += beta[a + 1] * p.x_ij[a] * inv_h;  // Eq. 17
-        add_where(p.near, s.rho, p.of(j.mass) * w_mls * p.w);
+        const R mass = p.of(j.mass);
+        for_each_lane(p.near, [&](int l) {
+            double w_mls = beta[0];
+            for (int a = 0; a < D; ++a) w_mls += beta[a + 1] * double(lane(p.x_ij[a], l) * inv_h);  // Eq. 17
+            s.rho += double(lane(mass, l)) * w_mls * lane(p.w, l);
+        });
     }
 };
 
@@ -78,21 +85,19 @@ struct MlsDensity {
 template <int D, class Kernel, class... Sources>
 real mls_density(std::size_t i, const Vec<D>& x_i, const Kernel& kernel, const Sources&... sources) {
     constexpr int N = D + 1;
-    struct Moments { std::array<std::array<Pack, N>, N> A{}; } m;
+    struct Moments { std::array<std::array<double, N>, N> A{}; } m;
     const MlsMoments moments{kernel.inv_h};
     (gather(m, i, x_i, kernel, sources, moments), ...);
-    std::array<std::array<double, N>, N> A{};
     for (int r = 0; r < N; ++r)
-        for (int c = r; c < N; ++c) A[r][c] = A[c][r] = double(total(m.A[r][c]));
-    std::array<double, N> beta{};
+        for (int c = 0; c < r; ++c) m.A[r][c] = m.A[c][r];
     MlsDensity<D> density{kernel.inv_h};
-    if (solve_moment_system<N>(A, beta))  // Eq. 18
-        for (int k = 0; k < N; ++k) density.beta[k] = real(beta[k]);
-    else
-        density.beta[0] = real(1 / A[0][0]);
-    struct Sum { Pack rho{}; } s;
+    if (!solve_moment_system<N>(m.A, density.beta)) {  // Eq. 18
+        density.beta = {};
+        density.beta[0] = 1 / m.A[0][0];
+    }
+    struct Sum { double rho = 0; } s;
     (gather(s, i, x_i, kernel, sources, density), ...);
-    return total(s.rho);
+    return real(s.rho);
 }
 
 }  // namespace sphcast
