@@ -94,6 +94,13 @@ else()
 endif()
 gtest_discover_tests(sphcast_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${SPHCAST_DISCOVERY_MODE} PROPERTIES TIMEOUT 900)
 
+# The solver core's own tests link the core library only: it builds and runs without CAD,
+# DXF, YAML or cairo.
+file(GLOB SPHCAST_CORE_TESTS CONFIGURE_DEPENDS tests/core/*.cpp)
+add_executable(sphcast_core_tests ${SPHCAST_CORE_TESTS})
+target_link_libraries(sphcast_core_tests PRIVATE sphcast_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(sphcast_core_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${SPHCAST_DISCOVERY_MODE} PROPERTIES TIMEOUT 900)
+
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   file(GLOB SPHCAST_BENCH CONFIGURE_DEPENDS bench/*.cpp)

@@ -12,7 +12,7 @@
 #include "sphcast/analysis/poiseuille.hpp"
 #include "sphcast/core/error.hpp"
 #include "sphcast/physics/flow_fields.hpp"
-#include "sphcast/setup/particle_writer.hpp"
+#include "sphcast/solver/add_particles.hpp"
 
 namespace sphcast {
 namespace {

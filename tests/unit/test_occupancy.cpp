@@ -22,7 +22,7 @@
 #include "sphcast/output/vti.hpp"
 #include "sphcast/output/voids_csv.hpp"
 #include "sphcast/physics/flow_fields.hpp"
-#include "sphcast/setup/particle_writer.hpp"
+#include "sphcast/solver/add_particles.hpp"
 
 #ifndef SPHCAST_SOURCE_DIR
 #error "SPHCAST_SOURCE_DIR must name the source tree (the project's CMake defines it for tests)"

@@ -34,6 +34,7 @@
 #endif
 
 #include "../support/temp_dir.hpp"
+#include "../support/vtk_reader.hpp"
 
 namespace fs = std::filesystem;
 using namespace sphcast;
@@ -42,6 +43,10 @@ namespace {
 
 // A fresh folder per test, removed with everything in it afterwards.
 using test::TempDir;
+using test::command_output;
+using test::read_with_vtk;
+using test::VtkView;
+using test::vtk_tool;
 
 std::string read_text(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -50,56 +55,6 @@ std::string read_text(const fs::path& path) {
 
 void write_text(const fs::path& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
-}
-
-// Runs a shell command and returns its stdout; fails the test if it exits non-zero.
-std::string command_output(const std::string& command) {
-    std::FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) ADD_FAILURE() << "cannot run " << command;
-    if (!pipe) return {};
-    std::string out;
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-    EXPECT_EQ(::pclose(pipe), 0) << command << "\n" << out;
-    return out;
-}
-
-std::string vtk_tool(const fs::path& file) {
-    return command_output("/usr/bin/python3 " SPHCAST_SOURCE_DIR "/tests/tools/read_vtu.py '" + file.string() + "'");
-}
-
-// What VTK read from a .vtu file, as printed by read_vtu.py.
-struct VtkView {
-    long points = -1;
-    long cells = -1;
-    std::vector<double> cell_types;
-    std::map<std::string, int> components;
-    std::map<std::string, std::vector<double>> arrays;  // point data and "Points"
-    std::map<std::string, std::vector<double>> fields;  // field data
-};
-
-std::vector<double> rest_as_numbers(std::istringstream& in) {
-    std::vector<double> v;
-    for (double x; in >> x;) v.push_back(x);
-    return v;
-}
-
-VtkView read_with_vtk(const fs::path& file) {
-    VtkView view;
-    std::istringstream lines(vtk_tool(file));
-    for (std::string line; std::getline(lines, line);) {
-        std::istringstream in(line);
-        std::string tag, name;
-        in >> tag;
-        if (tag == "points") in >> view.points;
-        else if (tag == "cells") in >> view.cells;
-        else if (tag == "celltypes") view.cell_types = rest_as_numbers(in);
-        else if (tag == "array" || tag == "field") {
-            in >> name >> view.components[name];
-            (tag == "array" ? view.arrays : view.fields)[name] = rest_as_numbers(in);
-        }
-    }
-    return view;
 }
 
 // Particles of all kinds (by index: fluid, wall, inlet virtual, inlet control) in the groups

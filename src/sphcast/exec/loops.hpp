@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <limits>
 
+#include "sphcast/core/particle_group.hpp"
 #include "sphcast/core/simd.hpp"
 #include "sphcast/neighbours/pair.hpp"
 

@@ -6,7 +6,7 @@
 #include "sphcast/core/error.hpp"
 #include "sphcast/physics/equation_of_state.hpp"
 #include "sphcast/setup/memory_check.hpp"
-#include "sphcast/setup/particle_writer.hpp"
+#include "sphcast/solver/add_particles.hpp"
 #include "sphcast/setup/solver_config.hpp"
 #include "sphcast/solver/simulation.hpp"
 

@@ -10,7 +10,7 @@
 #include "sphcast/setup/inlet_setup.hpp"
 #include "sphcast/setup/memory_check.hpp"
 #include "sphcast/setup/outline_walls.hpp"
-#include "sphcast/setup/particle_writer.hpp"
+#include "sphcast/solver/add_particles.hpp"
 #include "sphcast/setup/surface_walls.hpp"
 #include "sphcast/setup/wall_volumes.hpp"
 

@@ -11,17 +11,20 @@
 namespace sphcast {
 
 template <int D>
-Particles<D> make_particles(const SolverConfig& c) {
+Particles<D> make_particles(const SolverConfig& c, const Models<D>& models) {
     Particles<D> p;
     make_scheme<D>(c)->declare_fields(p);
+    for (const auto& m : models) m->declare_fields(p);
     return p;
 }
 
 template <int D>
-Simulation<D>::Simulation(const SolverConfig& c, Particles<D> particles, const Domain<D>& domain, std::optional<Inlet<D>> inlet)
-    : c_(c), scheme_(make_scheme<D>(c)), domain_(domain), p_(std::move(particles)), inlet_(std::move(inlet)),
-      time_(c.start_time) {
+Simulation<D>::Simulation(const SolverConfig& c, Particles<D> particles, const Domain<D>& domain, std::optional<Inlet<D>> inlet,
+                          Models<D> models)
+    : c_(c), scheme_(make_scheme<D>(c)), models_(std::move(models)), domain_(domain), p_(std::move(particles)),
+      inlet_(std::move(inlet)), time_(c.start_time) {
     scheme_->declare_fields(p_);
+    for (const auto& m : models_) m->declare_fields(p_);
     p_.for_each_group([](ParticleGroup& g) { g.shrink_to_fit(); });
     sort_walls();
 }
@@ -73,6 +76,7 @@ void Simulation<D>::step(double t_limit) {
     nb_.inlet_near_fluid = nb_.inlet.cells_near(fluid_x, p_.fluid.size());
 
     const StepLimits limits = scheme_->rates(p_, nb_, steps_);
+    for (const auto& m : models_) m->rates(p_, nb_);
     density_deviation_ = measure_density_deviation();
     max_density_deviation_ = std::max(max_density_deviation_, density_deviation_);
 
@@ -94,8 +98,8 @@ void Simulation<D>::step(double t_limit) {
     ++steps_;
 }
 
-template Particles<2> make_particles<2>(const SolverConfig&);
-template Particles<3> make_particles<3>(const SolverConfig&);
+template Particles<2> make_particles<2>(const SolverConfig&, const Models<2>&);
+template Particles<3> make_particles<3>(const SolverConfig&, const Models<3>&);
 template class Simulation<2>;
 template class Simulation<3>;
 

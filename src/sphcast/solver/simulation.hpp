@@ -4,6 +4,7 @@
 // A step (step()):
 //   sort the melt and the inlet set into cells           Sec. 4.2 (walls were sorted once)
 //   the scheme's passes: every rate at time t             solver/paper_scheme.hpp
+//   the models' passes (solver/model.hpp)
 //   the time step from their limits                       Eqs. 14-15
 //   leapfrog: kick, drift (with XSPH), predict            Eqs. 10-12, 21
 //   the inlet moves and spawns rows                       Sec. 4.1.2
@@ -17,19 +18,22 @@
 #include "sphcast/inlet/inlet.hpp"
 #include "sphcast/neighbours/cell_grid.hpp"
 #include "sphcast/solver/config.hpp"
+#include "sphcast/solver/model.hpp"
 #include "sphcast/solver/scheme.hpp"
 
 namespace sphcast {
 
-// The groups of a run with every field its scheme declares, and no particles yet.
+// The groups of a run with every field its scheme (and its models) declare, and no particles yet.
 template <int D>
-Particles<D> make_particles(const SolverConfig& c);
+Particles<D> make_particles(const SolverConfig& c, const Models<D>& models = {});
 
 template <int D>
 class Simulation {
 public:
+    // models: run after the scheme's passes every step; their fields are declared on the
+    // particles here, zero where the set-up did not give them.
     Simulation(const SolverConfig& c, Particles<D> particles, const Domain<D>& domain,
-               std::optional<Inlet<D>> inlet = std::nullopt);
+               std::optional<Inlet<D>> inlet = std::nullopt, Models<D> models = {});
 
     // Advances by one time step, never past t_limit (so outputs land on their times).
     void step(double t_limit);
@@ -84,6 +88,7 @@ private:
 
     SolverConfig c_;
     std::unique_ptr<Scheme<D>> scheme_;
+    Models<D> models_;
     Domain<D> domain_;
     Particles<D> p_;
     Neighbours<D> nb_;

@@ -14,7 +14,7 @@
 
 #include "sphcast/core/particle_group.hpp"
 #include "sphcast/integrate/leapfrog.hpp"
-#include "sphcast/setup/particle_writer.hpp"
+#include "sphcast/solver/add_particles.hpp"
 #include "sphcast/solver/config.hpp"
 #include "sphcast/solver/simulation.hpp"
 

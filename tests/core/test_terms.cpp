@@ -21,7 +21,7 @@
 #include "sphcast/physics/mls.hpp"
 #include "sphcast/physics/momentum.hpp"
 #include "sphcast/physics/xsph.hpp"
-#include "sphcast/setup/particle_writer.hpp"
+#include "sphcast/solver/add_particles.hpp"
 #include "sphcast/solver/config.hpp"
 #include "sphcast/solver/simulation.hpp"
 
