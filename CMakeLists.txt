@@ -94,6 +94,9 @@ else()
 endif()
 gtest_discover_tests(sphcast_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${SPHCAST_DISCOVERY_MODE} PROPERTIES TIMEOUT 900)
 
+# Each layer includes only the layers below it (docs/architecture.md).
+add_test(NAME Layering.IncludesFollowTheLayers COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/tools/check_layers.py ${CMAKE_SOURCE_DIR}/src)
+
 # The solver core's own tests link the core library only: it builds and runs without CAD,
 # DXF, YAML or cairo.
 file(GLOB SPHCAST_CORE_TESTS CONFIGURE_DEPENDS tests/core/*.cpp)
