@@ -1,5 +1,7 @@
 #include "sphcast/analysis/occupancy.hpp"
 
+#include "sphcast/exec/loops.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -157,9 +159,7 @@ void OccupancyGrid<D>::update_full_fraction(double h) {
     if (h == full_h_) return;
     const Stencil<D> s = full_cell_stencil(layout_, h);
     full_fraction_.assign(cavity_list_.size(), 0.0);
-    const auto n = static_cast<std::ptrdiff_t>(cavity_list_.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
+    for_each_particle(cavity_list_.size(), [&](std::size_t k) {
         const auto home = layout_.coords(cavity_list_[k]);
         double sum = 0;
         for (std::size_t q = 0; q < s.offset.size(); ++q) {
@@ -168,7 +168,7 @@ void OccupancyGrid<D>::update_full_fraction(double h) {
             if (layout_.contains(c) && cavity_[layout_.flat(c)]) sum += s.weight[q];
         }
         full_fraction_[k] = sum;
-    }
+    });
     full_h_ = h;
 }
 
@@ -182,14 +182,12 @@ void OccupancyGrid<D>::sample(double time, const std::vector<Vec<D>>& positions,
     update_full_fraction(h);
     const CubicSplineKernel<D> w(static_cast<real>(h));
     const ParticleBins<D> bins(layout_, 2 * h, positions, volumes);
-    const auto n = static_cast<std::ptrdiff_t>(cavity_list_.size());
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
+    for_each_particle_balanced(cavity_list_.size(), [&](std::size_t k) {
         const std::size_t c = cavity_list_[k];
         const bool full = bins.fraction_at(centre(c), w) >= metal_threshold * full_fraction_[k];
         metal_[c] = full ? 1 : 0;
         if (full && time < fill_time_[c]) fill_time_[c] = time;
-    }
+    });
     metal_count_ = 0;
     for (std::size_t c : cavity_list_) metal_count_ += metal_[c];
 }

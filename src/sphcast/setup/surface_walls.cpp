@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "sphcast/core/error.hpp"
+#include "sphcast/exec/loops.hpp"
 #include "sphcast/geometry/edge_table.hpp"
 
 namespace sphcast {
@@ -114,11 +115,10 @@ void offset_layer(const SurfaceMesh& m, const std::vector<MeshEdge>& edges, cons
 // surface than their layer (across a thin wall, inside a concave edge).
 WallPoints keep_outside(const SurfaceMesh& m, const WallPoints& in, double dp) {
     std::vector<char> keep(in.size(), 1);
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < in.size(); ++i) {
-        if (in.layer[i] == 0) continue;
+    for_each_particle_balanced(in.size(), [&](std::size_t i) {
+        if (in.layer[i] == 0) return;
         keep[i] = !m.inside(in.position[i]) && m.nearest(in.position[i]).distance > in.depth[i] - 0.4 * dp;
-    }
+    });
     WallPoints out;
     for (std::size_t i = 0; i < in.size(); ++i)
         if (keep[i]) {
