@@ -11,7 +11,7 @@ SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FILTER ?= -Validation*:SChannel*:InletChannel*:Fill3D*:Soak*:ProgressCli*
 FUZZ_SECONDS ?= 60
 
-.PHONY: deps build demo test sanitize fuzz bench clean
+.PHONY: deps build demo test sanitize fuzz bench bench-peer clean
 
 deps:
 	./scripts/install-deps.sh
@@ -43,6 +43,13 @@ fuzz: build
 
 bench: build
 	$(BUILD)/sphcast_bench --benchmark_counters_tabular=true
+
+# Side by side with DualSPHysics on its own dam break (not in CI): PEER is the folder that
+# ../shared/peer-bench/build_dualsphysics.sh made from a fetched copy of the peer.
+PEER ?=
+bench-peer: build
+	@test -n "$(PEER)" || { echo "make bench-peer PEER=<folder of build_dualsphysics.sh>"; exit 2; }
+	./bench/peer/side_by_side.py $(PEER) --sphcast $(BUILD)/sphcast
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD) out fuzz-failures
