@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <malloc.h>
 #include <omp.h>
 #include <unistd.h>
 
@@ -203,6 +204,9 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Large blocks (particle fields) always from mmap: freed, they leave the resident set, so
+    // a run's peak memory is what it holds, not what the allocator kept.
+    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string s = argv[i];

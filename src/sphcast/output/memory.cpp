@@ -29,4 +29,11 @@ std::size_t peak_resident_bytes() { return status_bytes("VmHWM:"); }
 
 std::size_t resident_bytes() { return status_bytes("VmRSS:"); }
 
+bool reset_peak_resident() {
+    std::ofstream clear("/proc/self/clear_refs");
+    clear << "5";
+    clear.flush();
+    return bool(clear);
+}
+
 }  // namespace sphcast
