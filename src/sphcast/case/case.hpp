@@ -109,6 +109,10 @@ struct Case {
     std::vector<double> output_times;  // extra snapshot times
 
     // numerics
+    std::string scheme = "paper";  // the preset of the numerics' defaults: paper | modern
+    std::string kernel = "cubic_spline";         // cubic_spline | wendland_c2
+    std::string density_diffusion = "none";      // none | molteni | fourtakas
+    double density_diffusion_delta = 0.1;
     bool artificial_viscosity = true;
     double av_alpha = 0.1;         // alpha_Pi, Eq. 7 (the schema default)
     double av_beta = 0.0;          // beta_Pi, Eq. 7

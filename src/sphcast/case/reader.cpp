@@ -276,8 +276,11 @@ public:
     Case read(const std::string& text, const std::vector<std::string>& overrides) {
         collect_root(parse(text));
         for (const auto& assignment : overrides) apply_override(assignment);
+        // The scheme preset first: it picks the defaults of the keys the case leaves out.
+        const CaseKey& preset = *find_case_key("numerics.scheme");
+        resolve(preset);
         for (const auto& key : case_keys())
-            if (!is_item_key(key)) resolve(key);
+            if (!is_item_key(key) && &key != &preset) resolve(key);
         check_relations();
         case_.source_file = label_;
         return case_;
@@ -391,7 +394,7 @@ private:
 
     void assign_default(const CaseKey& key, const std::string& path, const std::string& where,
                         std::size_t item) {
-        assign({key, path, YAML::Load(std::string(default_for(key, case_.dimension))), where, ""},
+        assign({key, path, YAML::Load(std::string(default_for(key, case_.dimension, case_.scheme))), where, ""},
                item);
     }
 

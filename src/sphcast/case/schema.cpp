@@ -63,6 +63,24 @@ std::vector<CaseKey> make_table() {
          .doc = "Extra snapshot times, each within [time.start, time.end].",
          .field = SPHCAST_FIELD(c.output_times)},
 
+        // Resolved before every other key: its choice picks the other keys' defaults.
+        {.path = "numerics.scheme", .type = choice, .default_yaml = "paper", .choices = {"paper", "modern"},
+         .doc = "Preset of the numerics' defaults: the paper's scheme (He et al. 2011), or the modern one "
+                "(density diffusion, Wendland kernel, little artificial viscosity; docs/case-format.md). "
+                "Keys given in the case override it.",
+         .field = SPHCAST_FIELD(c.scheme)},
+        {.path = "numerics.kernel", .type = choice, .default_yaml = "cubic_spline",
+         .choices = {"cubic_spline", "wendland_c2"},
+         .doc = "Smoothing kernel: the paper's cubic spline (Eq. 4) or Wendland C2.",
+         .field = SPHCAST_FIELD(c.kernel)},
+        {.path = "numerics.density_diffusion.type", .type = choice, .default_yaml = "none",
+         .choices = {"none", "molteni", "fourtakas"},
+         .doc = "Density diffusion in the continuity equation: Molteni & Colagrossi (2009), or with "
+                "the hydrostatic correction of Fourtakas et al. (2019).",
+         .field = SPHCAST_FIELD(c.density_diffusion)},
+        {.path = "numerics.density_diffusion.delta", .type = number, .default_yaml = "0.1",
+         .min = at_least(0), .max = at_most(1), .doc = "Coefficient delta of the density diffusion.",
+         .field = SPHCAST_FIELD(c.density_diffusion_delta)},
         {.path = "numerics.artificial_viscosity.enabled", .type = boolean, .default_yaml = "true",
          .doc = "Add Monaghan artificial viscosity.",
          .field = SPHCAST_FIELD(c.artificial_viscosity)},
@@ -318,6 +336,7 @@ std::string default_text(const CaseKey& key) {
     std::string out;
     out.append("`").append(key.default_yaml).append("`");
     if (!key.default_3d.empty()) out.append(" (2D), `").append(key.default_3d).append("` (3D)");
+    if (!key.modern_default.empty()) out.append("; `").append(key.modern_default).append("` with numerics.scheme: modern");
     return out;
 }
 
@@ -354,7 +373,8 @@ std::vector<std::string_view> allowed_choices(const CaseKey& key, int dimension)
     return {key.choices.begin(), key.choices.begin() + key.choices.size() * 2 / 3};
 }
 
-std::string_view default_for(const CaseKey& key, int dimension) {
+std::string_view default_for(const CaseKey& key, int dimension, std::string_view scheme) {
+    if (scheme == "modern" && !key.modern_default.empty()) return key.modern_default;
     return dimension == 3 && !key.default_3d.empty() ? key.default_3d : key.default_yaml;
 }
 

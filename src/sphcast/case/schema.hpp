@@ -48,6 +48,7 @@ struct CaseKey {
     bool required = false;
     std::string_view default_yaml{};  // YAML text; empty where required
     std::string_view default_3d{};    // the 3D default where it differs from default_yaml
+    std::string_view modern_default{};  // the default under numerics.scheme: modern, where it differs
     std::optional<Bound> min{};
     std::optional<Bound> max{};
     std::vector<std::string_view> choices{};
@@ -67,7 +68,8 @@ bool is_item_key(const CaseKey& key);
 std::vector<const CaseKey*> item_keys(const CaseKey& list);   // the rows of a list's items
 std::string_view leaf_name(std::string_view path);            // "fluid.density" -> "density"
 std::vector<std::string_view> allowed_choices(const CaseKey& key, int dimension);
-std::string_view default_for(const CaseKey& key, int dimension);
+// The default of a key for the dimension and the scheme preset (numerics.scheme).
+std::string_view default_for(const CaseKey& key, int dimension, std::string_view scheme = "paper");
 std::string_view example_for(const CaseKey& key);  // example, else the 2D default
 std::string describe_range(const CaseKey& key);    // "> 0", "[1, 3]"; empty when unbounded
 bool in_range(const CaseKey& key, double value);    // false for NaN

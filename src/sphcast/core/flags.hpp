@@ -17,6 +17,16 @@ decltype(auto) with_flags(F&& f, bool first, B... rest) {
     return with_flags([&](auto... r) { return f(std::false_type{}, r...); }, rest...);
 }
 
+// The same for a choice among N: with_choice<N>(f, k) calls f(std::integral_constant<int, k>{}).
+template <int N, class F>
+decltype(auto) with_choice(F&& f, int k) {
+    if constexpr (N == 1) return f(std::integral_constant<int, 0>{});
+    else {
+        if (k == N - 1) return f(std::integral_constant<int, N - 1>{});
+        return with_choice<N - 1>(f, k);
+    }
+}
+
 // A term left out of a pass.
 struct NoTerm {
     static constexpr unsigned reads = 0;

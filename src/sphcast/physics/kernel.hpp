@@ -1,7 +1,10 @@
 #pragma once
-// Cubic spline kernel of Monaghan, Eq. 4, with support 2h. A kernel is a type with value(r),
-// dwdr_over_r(r), support() and h: the passes take it as a template parameter, so a second
-// kernel is one more type like this one. R is a float or a SIMD pack (core/simd.hpp).
+// The smoothing kernels. A kernel is a type with value(r), dwdr_over_r(r), support(), h and
+// inv_h: the passes take it as a template parameter, so a further kernel is one more type
+// like these, an entry in KernelChoice and a line in make_scheme. R is a float or a SIMD pack
+// (core/simd.hpp).
+
+// Cubic spline kernel of Monaghan, Eq. 4, with support 2h.
 #include <numbers>
 
 #include "sphcast/core/simd.hpp"
@@ -47,6 +50,46 @@ struct CubicSplineKernel {
         const R outer = -real(0.5) * s * s * scale / q;
         const R inner = (-2 + real(1.5) * q) * scale;
         return select(r >= 2 * h, R(0), select(q >= 1, outer, inner));
+    }
+
+    template <Lane R = real>
+    Vec<D, R> gradient(const Vec<D, R>& x_ij, R r) const { return x_ij * dwdr_over_r(r); }
+};
+
+// Wendland C2 kernel (Wendland 1995; Dehnen & Aly 2012), support 2h, q = r / h:
+// W = alpha_d (1 - q/2)^4 (2q + 1), alpha_d = 7 / (4 pi h^2) in 2D, 21 / (16 pi h^3) in 3D.
+// Positive Fourier transform: no pairing instability at large neighbour counts, so it pairs
+// with h = 1.5-2 dp (SPHinXsys and DualSPHysics use it by default).
+template <int D>
+struct WendlandC2Kernel {
+    static constexpr const char* name = "Wendland C2";
+    real h = 1;
+    real inv_h = 1;
+    real alpha = 1;
+
+    WendlandC2Kernel() = default;
+    explicit WendlandC2Kernel(real smoothing_length) : h(smoothing_length), inv_h(real(1) / smoothing_length) {
+        static_assert(D == 2 || D == 3, "Wendland C2 is normalised here for 2D and 3D");
+        const double pi = std::numbers::pi, hd = smoothing_length;
+        if constexpr (D == 2) alpha = real(7.0 / (4.0 * pi * hd * hd));
+        if constexpr (D == 3) alpha = real(21.0 / (16.0 * pi * hd * hd * hd));
+    }
+
+    real support() const { return 2 * h; }
+
+    template <Lane R = real>
+    R value(R r) const {
+        const R q = r * inv_h;
+        const R s = 1 - real(0.5) * q;
+        const R s2 = s * s;
+        return select(r >= 2 * h, R(0), alpha * s2 * s2 * (2 * q + 1));
+    }
+
+    // dW/dr / r = -5 alpha (1 - q/2)^3 / h^2: finite at r = 0, no division.
+    template <Lane R = real>
+    R dwdr_over_r(R r) const {
+        const R s = 1 - real(0.5) * r * inv_h;
+        return select(r >= 2 * h, R(0), (-5 * alpha * inv_h * inv_h) * s * s * s);
     }
 
     template <Lane R = real>

@@ -4,7 +4,11 @@ namespace sphcast {
 
 SolverConfig solver_config_of(const Case& c) {
     SolverConfig s;
-    s.kernel = KernelChoice::cubic_spline;
+    s.kernel = c.kernel == "wendland_c2" ? KernelChoice::wendland_c2 : KernelChoice::cubic_spline;
+    s.density_diffusion = c.density_diffusion == "molteni"     ? DensityDiffusionChoice::molteni
+                          : c.density_diffusion == "fourtakas" ? DensityDiffusionChoice::fourtakas
+                                                               : DensityDiffusionChoice::none;
+    s.density_diffusion_delta = c.density_diffusion_delta;
     s.spacing = c.spacing;
     s.h = double(real(c.h()));
     s.rest_density = c.density;

@@ -11,7 +11,10 @@
 
 namespace sphcast {
 
-enum class KernelChoice { cubic_spline };
+enum class KernelChoice { cubic_spline, wendland_c2 };
+
+// Density diffusion in the continuity equation (physics/density_diffusion.hpp).
+enum class DensityDiffusionChoice { none, molteni, fourtakas };
 
 struct OutletBox {
     std::array<double, 3> min{}, max{};
@@ -28,6 +31,8 @@ struct SolverConfig {
     bool artificial_viscosity = true;
     double av_alpha = 0.1, av_beta = 0;   // Eq. 7
     double xsph_epsilon = 0.3;     // Eq. 21 (0: off)
+    DensityDiffusionChoice density_diffusion = DensityDiffusionChoice::none;
+    double density_diffusion_delta = 0.1;
     bool mls = true;               // Eqs. 16-20 every mls_interval steps
     int mls_interval = 30;
     bool no_slip = true;           // walls extrapolate the fluid velocity (physics/no_slip.hpp)

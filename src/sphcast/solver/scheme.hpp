@@ -1,6 +1,6 @@
 #pragma once
 // A scheme: the passes that sum a step's rates from the state at time t, and the fields their
-// terms need. The paper's scheme is solver/paper_scheme.hpp; a new scheme is a new class here
+// terms need. The paper's scheme is solver/wcsph_scheme.hpp; a new scheme is a new class here
 // (its own list of passes), chosen once per run by make_scheme.
 #include <limits>
 #include <memory>

@@ -3,7 +3,7 @@
 //
 // A step (step()):
 //   sort the melt and the inlet set into cells           Sec. 4.2 (walls were sorted once)
-//   the scheme's passes: every rate at time t             solver/paper_scheme.hpp
+//   the scheme's passes: every rate at time t             solver/wcsph_scheme.hpp
 //   the models' passes (solver/model.hpp)
 //   the time step from their limits                       Eqs. 14-15
 //   leapfrog: kick, drift (with XSPH), predict            Eqs. 10-12, 21

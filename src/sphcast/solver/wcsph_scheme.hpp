@@ -1,22 +1,25 @@
 #pragma once
-// The scheme of He, Zhou, Cao & Chen (2011): weakly compressible SPH with the continuity
+// Weakly compressible SPH: the scheme of He, Zhou, Cao & Chen (2011) with the continuity
 // equation, the symmetric momentum equation with strain-rate viscosity and Monaghan's
 // artificial viscosity, Tait's equation of state, Lennard-Jones walls (which here also carry
 // the fluid's pressure and, for no-slip, its extrapolated velocity), XSPH and the MLS density
-// filter. The passes of a step, in order (rates()):
+// filter; and as options the density diffusion of Molteni & Colagrossi (2009) or Fourtakas et
+// al. (2019) in the continuity equation and the Wendland C2 kernel (the kernel is the class's
+// template parameter). The passes of a step, in order (rates()):
 //
 //   every mls_interval steps  MLS density of the melt               Eqs. 16-20
 //   per particle              Tait pressure of the melt             Eq. 8
 //   walls, inlet <- melt      extrapolated pressure                 (physics/wall_pressure.hpp)
 //   walls <- melt, walls      no-slip velocity                      (physics/no_slip.hpp)
-//   melt <- all               density rate, strain rate, pressure   Eqs. 5, 6, 7, 9, 21, 14
-//                             and artificial viscosity, walls' Eq. 9, XSPH, Courant limit
+//   melt <- all               density rate (and its diffusion),     Eqs. 5, 6, 7, 9, 21, 14
+//                             strain rate, pressure and artificial
+//                             viscosity, walls' Eq. 9, XSPH, Courant limit
 //   walls, inlet <- all       strain rate (no-slip walls, inlet)    (for Eq. 6)
 //   melt <- all               viscous stress                        Eq. 6, then the force limit of Eq. 14
 //
 // Which terms act between which groups is written out in the constructor; the options
-// (artificial viscosity, XSPH, no-slip, wall pressure) are resolved there once, into
-// compile-time term lists, so no neighbour loop tests them.
+// (artificial viscosity, XSPH, density diffusion, no-slip, wall pressure) are resolved there
+// once, into compile-time term lists, so no neighbour loop tests them.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -27,7 +30,9 @@
 #include "sphcast/integrate/time_step.hpp"
 #include "sphcast/physics/artificial_viscosity.hpp"
 #include "sphcast/physics/continuity.hpp"
+#include "sphcast/physics/density_diffusion.hpp"
 #include "sphcast/physics/equation_of_state.hpp"
+#include "sphcast/physics/kernel.hpp"
 #include "sphcast/physics/flow_fields.hpp"
 #include "sphcast/physics/lennard_jones.hpp"
 #include "sphcast/physics/mls.hpp"
@@ -41,7 +46,7 @@
 namespace sphcast {
 
 template <int D, class Kernel>
-class PaperScheme final : public Scheme<D> {
+class WcsphScheme final : public Scheme<D> {
 public:
     // What the first fluid pass gathers for one particle i: its own values and the sums.
     template <class R>
@@ -81,20 +86,29 @@ public:
         R weight{};
     };
 
-    explicit PaperScheme(const SolverConfig& c)
+    explicit WcsphScheme(const SolverConfig& c)
         : c_(c), kernel_(real(c.h)), eos_(real(c.rest_density), real(c.sound_speed), real(c.gamma)) {
         for (int a = 0; a < D; ++a) gravity_[a] = real(c.gravity[a]);
         const ArtificialViscosity av{real(c.h), real(c.av_alpha), real(c.av_beta), eos_};
         const Xsph xsph{real(c.xsph_epsilon)};
+        const real delta = real(c.density_diffusion_delta);
+        const DensityDiffusion<D, false> molteni{delta, real(c.h), real(c.sound_speed), gravity_, eos_};
+        const DensityDiffusion<D, true> fourtakas{delta, real(c.h), real(c.sound_speed), gravity_, eos_};
+        const int diffusion = int(c.density_diffusion);
         const WallRepulsion walls{c.lj};
         const InletRepulsion control{c.lj};
         // Pass 1 for the melt: what acts from each group.
+        with_choice<3>([&](auto diffusion_kind) {
         with_flags([&](auto use_av, auto use_xsph) {
             constexpr bool with_av = decltype(use_av)::value, with_xsph = decltype(use_xsph)::value;
+            constexpr auto kind = DensityDiffusionChoice(decltype(diffusion_kind)::value);
+            constexpr bool with_diffusion = kind == DensityDiffusionChoice::molteni;
+            constexpr bool with_hydrostatic = kind == DensityDiffusionChoice::fourtakas;
             auto moving = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x, const CellGrid<D>& grid,
                                     const FlowView<D>& j, bool self, const auto&... more) {
                 gather(s, i, x, kernel_, source(grid, j, self), Continuity{}, StrainRate{}, PressureGradient{},
-                       term_if<with_av>(av), term_if<with_xsph>(xsph), more...);
+                       term_if<with_av>(av), term_if<with_xsph>(xsph), term_if<with_diffusion>(molteni),
+                       term_if<with_hydrostatic>(fourtakas), more...);
             };
             from_fluid_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
                 moving(s, i, x, nb_->fluid, fluid_, true);
@@ -103,6 +117,7 @@ public:
                 moving(s, i, x, nb_->inlet, inlet_, false, control);
             };
         }, c.artificial_viscosity, c.xsph_epsilon > 0);
+        }, diffusion);
         with_flags([&](auto use_wall_pressure, auto use_no_slip) {
             constexpr bool pushes = decltype(use_wall_pressure)::value, shears = decltype(use_no_slip)::value;
             from_wall_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
@@ -309,5 +324,12 @@ private:
     FlowView<D> fluid_, inlet_, wall_;
     std::function<void(FluidSums<Pack>&, std::size_t, const Vec<D>&)> from_fluid_, from_inlet_, from_wall_;
 };
+
+// The scheme with the given kernel; instantiated once per dimension and kernel, each in its own
+// translation unit (solver/wcsph_<D>d_<kernel>.cpp), so that they compile in parallel.
+template <int D, class Kernel>
+std::unique_ptr<Scheme<D>> make_wcsph_scheme(const SolverConfig& c) {
+    return std::make_unique<WcsphScheme<D, Kernel>>(c);
+}
 
 }  // namespace sphcast
