@@ -1,6 +1,7 @@
 // sphcast command line: arguments -> library calls -> exit code (0 ok, 1 run failed, 2 bad input,
 // 130 / 143 stopped by SIGINT / SIGTERM with a checkpoint to resume from).
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -204,6 +205,14 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // OpenMP threads that wait at the end of a loop spin before they sleep; libgomp's default
+    // spin (300 000 rounds) makes two runs sharing the cores 30-60 times slower. A short spin
+    // costs a run alone about 2 %. The runtime reads it when it loads, so set it and start
+    // again; OMP_WAIT_POLICY or GOMP_SPINCOUNT in the environment take precedence.
+    if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("GOMP_SPINCOUNT")) {
+        ::setenv("GOMP_SPINCOUNT", "2000", 0);
+        ::execv("/proc/self/exe", argv);  // returns only if it failed: go on with the default
+    }
     // Large blocks (particle fields) always from mmap: freed, they leave the resident set, so
     // a run's peak memory is what it holds, not what the allocator kept.
     mallopt(M_MMAP_THRESHOLD, 128 * 1024);

@@ -1,6 +1,6 @@
 #include "sphcast/analysis/occupancy.hpp"
 
-#include "sphcast/exec/loops.hpp"
+#include "sphcast/exec/parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -8,6 +8,7 @@
 #include <new>
 
 #include "sphcast/core/simd.hpp"
+#include "sphcast/exec/parallel_for.hpp"
 
 namespace sphcast {
 
@@ -54,7 +55,8 @@ public:
     void permute(const std::uint32_t* order, Column& scratch) {
         scratch.element_ = element_;
         scratch.resize(size_);
-        for (std::size_t k = 0; k < size_; ++k) std::memcpy(scratch.at(k), at(order[k]), element_);
+        if (element_ == 4) gather_copy<std::uint32_t>(order, scratch);
+        else gather_copy<std::uint8_t>(order, scratch);
         std::memcpy(data_.get(), scratch.data_.get(), size_ * element_);
     }
 
@@ -62,6 +64,13 @@ public:
     const std::byte* at(std::size_t i) const { return data_.get() + i * element_; }
 
 private:
+    template <class T>
+    void gather_copy(const std::uint32_t* order, Column& scratch) const {
+        const T* from = as<T>();
+        T* to = scratch.as<T>();
+        for_each_particle(size_, [&](std::size_t k) { to[k] = from[order[k]]; });
+    }
+
     // The tail a pack may read past size().
     static constexpr std::size_t pad = 2 * pack_width;
 

@@ -10,52 +10,11 @@
 #include <limits>
 
 #include "sphcast/core/particle_group.hpp"
+#include "sphcast/exec/parallel_for.hpp"
 #include "sphcast/core/simd.hpp"
 #include "sphcast/neighbours/pair.hpp"
 
 namespace sphcast {
-
-// f(i) for i in [0, n): cheap, even work per particle.
-template <class F>
-void for_each_particle(std::size_t n, F&& f) {
-    const std::ptrdiff_t count = std::ptrdiff_t(n);
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < count; ++i) f(std::size_t(i));
-}
-
-// f(i) for i in [0, n) where the work per particle varies (neighbour sums).
-template <class F>
-void for_each_particle_balanced(std::size_t n, F&& f) {
-    const std::ptrdiff_t count = std::ptrdiff_t(n);
-#pragma omp parallel for schedule(dynamic, 64)
-    for (std::ptrdiff_t i = 0; i < count; ++i) f(std::size_t(i));
-}
-
-// The smallest f(i) over [0, n) (+infinity for none); f does a neighbour sum.
-template <class F>
-double min_over_particles(std::size_t n, F&& f) {
-    const std::ptrdiff_t count = std::ptrdiff_t(n);
-    double low = std::numeric_limits<double>::infinity();
-#pragma omp parallel for schedule(dynamic, 64) reduction(min : low)
-    for (std::ptrdiff_t i = 0; i < count; ++i) {
-        const double v = f(std::size_t(i));
-        if (v < low) low = v;
-    }
-    return low;
-}
-
-// The largest f(i) over [0, n) (0 for none).
-template <class F>
-double max_over_particles(std::size_t n, F&& f) {
-    const std::ptrdiff_t count = std::ptrdiff_t(n);
-    double high = 0;
-#pragma omp parallel for schedule(static) reduction(max : high)
-    for (std::ptrdiff_t i = 0; i < count; ++i) {
-        const double v = f(std::size_t(i));
-        if (v > high) high = v;
-    }
-    return high;
-}
 
 // One source group as a neighbour sum sees it: its neighbour search, its positions and the
 // fields its terms read (a view such as physics/flow_fields.hpp's FlowView, which names its

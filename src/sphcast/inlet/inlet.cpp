@@ -3,7 +3,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "sphcast/exec/loops.hpp"
+#include "sphcast/exec/parallel_for.hpp"
 
 namespace sphcast {
 

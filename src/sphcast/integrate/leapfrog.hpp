@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "sphcast/core/particle_group.hpp"
-#include "sphcast/exec/loops.hpp"
+#include "sphcast/exec/parallel_for.hpp"
 
 namespace sphcast {
 

@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "sphcast/core/error.hpp"
-#include "sphcast/exec/loops.hpp"
+#include "sphcast/exec/parallel_for.hpp"
 #include "sphcast/geometry/edge_table.hpp"
 
 namespace sphcast {

@@ -21,10 +21,12 @@ struct Neighbours {
     std::vector<char> wall_near_fluid, inlet_near_fluid;  // per cell of the wall / inlet grid
 };
 
-// Smallest time-step limits of the step (Eq. 14), before the safety factors of Eq. 15.
+// Smallest time-step limits of the step (Eq. 14), before the safety factors of Eq. 15, and
+// the largest density deviation |rho / rho0 - 1| of the melt at t.
 struct StepLimits {
     double courant = std::numeric_limits<double>::infinity();
     double force = std::numeric_limits<double>::infinity();
+    double density_deviation = 0;
 };
 
 template <int D>

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "sphcast/core/error.hpp"
-#include "sphcast/exec/loops.hpp"
+#include "sphcast/exec/parallel_for.hpp"
 #include "sphcast/integrate/leapfrog.hpp"
 
 namespace sphcast {
@@ -33,13 +33,6 @@ Simulation<D>::Simulation(const SolverConfig& c, Particles<D> particles, const D
 template <int D>
 void Simulation<D>::sort_walls() {
     nb_.wall.build(p_.wall, scheme_->support(), domain_);
-}
-
-template <int D>
-double Simulation<D>::measure_density_deviation() const {
-    const float* rho = p_.fluid.scalar_data("density");
-    const double rho0 = c_.rest_density;
-    return max_over_particles(p_.fluid.size(), [&](std::size_t i) { return std::abs(double(rho[i] / real(rho0) - 1)); });
 }
 
 // Fluid inside an outlet box has left the die: it is taken out and its mass counted.
@@ -77,7 +70,7 @@ void Simulation<D>::step(double t_limit) {
 
     const StepLimits limits = scheme_->rates(p_, nb_, steps_);
     for (const auto& m : models_) m->rates(p_, nb_);
-    density_deviation_ = measure_density_deviation();
+    density_deviation_ = limits.density_deviation;
     max_density_deviation_ = std::max(max_density_deviation_, density_deviation_);
 
     // Before the first fluid enters, the sound speed still bounds the step (Eq. 14).

@@ -84,7 +84,6 @@ public:
 private:
     void sort_walls();
     void remove_outflow();
-    double measure_density_deviation() const;
 
     SolverConfig c_;
     std::unique_ptr<Scheme<D>> scheme_;

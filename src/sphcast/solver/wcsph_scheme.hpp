@@ -24,6 +24,8 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <tuple>
+#include <utility>
 
 #include "sphcast/core/flags.hpp"
 #include "sphcast/exec/loops.hpp"
@@ -140,16 +142,15 @@ public:
         inlet_ = flow_view<D>(p.inlet);
         wall_ = flow_view<D>(p.wall);
         if (c_.mls && step > 0 && step % std::size_t(c_.mls_interval) == 0) mls_density_filter(p);  // Eqs. 16-20
-        tait_pressures();                                                                           // Eq. 8
+        StepLimits limits;
+        limits.density_deviation = tait_pressures();                                                // Eq. 8
         if (c_.wall_pressure) wall_pressures();
         if (c_.no_slip) no_slip_velocities();
-        StepLimits limits;
-        limits.courant = fluid_rates();                                                   // Eqs. 5-7, 9, 21
+        std::tie(limits.courant, limits.force) = fluid_rates();                           // Eqs. 5-7, 9, 21, 14
         if (viscous()) {
             boundary_strain_rates();
-            viscous_rates();                                                              // Eq. 6
+            limits.force = viscous_rates();                                               // Eqs. 6, 14
         }
-        limits.force = force_limit();                                                     // Eq. 14
         return limits;
     }
 
@@ -164,25 +165,39 @@ private:
         return cells[grid.cell_of(v.position[i])] != 0;
     }
 
-    void tait_pressures() {
+    // Eq. 8 for the melt; returns its largest |rho / rho0 - 1|.
+    double tait_pressures() {
         const FlowView<D>& f = fluid_;
-        for_each_particle(f.size, [&](std::size_t i) { f.pressure[i] = eos_.tait_pressure(f.density[i]); });
+        return max_over_particles(f.size, [&](std::size_t i) {
+            f.pressure[i] = eos_.tait_pressure(f.density[i]);
+            return std::abs(double(f.density[i] / eos_.rho0 - 1));
+        });
+    }
+
+    // f(g, i) for every particle of the walls and then of the inlet set, in one loop.
+    template <class F>
+    void for_each_boundary_particle(F&& f) const {
+        for_each_particle_balanced(wall_.size + inlet_.size, [&](std::size_t k) {
+            if (k < wall_.size) f(wall_, nb_->wall_near_fluid, nb_->wall, k);
+            else f(inlet_, nb_->inlet_near_fluid, nb_->inlet, k - wall_.size);
+        });
     }
 
     // Walls and inlet particles with fluid within reach take its pressure.
     void wall_pressures() {
         const ExtrapolatedPressure<D> term{gravity_};
-        auto extrapolate = [&](const FlowView<D>& g, const std::vector<char>& near, const CellGrid<D>& grid) {
-            for_each_particle_balanced(g.size, [&](std::size_t i) {
-                ShepardSums<Pack> s;
-                if (near_fluid(near, grid, g, i)) gather(s, i, g.position[i], kernel_, source(nb_->fluid, fluid_, false), term);
-                const auto [pressure, density] = ExtrapolatedPressure<D>::finish(s.sum, s.weight, eos_);
-                g.pressure[i] = pressure;
-                g.density[i] = density;
-            });
-        };
-        extrapolate(wall_, nb_->wall_near_fluid, nb_->wall);
-        extrapolate(inlet_, nb_->inlet_near_fluid, nb_->inlet);
+        for_each_boundary_particle([&](const FlowView<D>& g, const std::vector<char>& near, const CellGrid<D>& grid, std::size_t i) {
+            if (!near_fluid(near, grid, g, i)) {
+                g.pressure[i] = 0;
+                g.density[i] = eos_.rho0;
+                return;
+            }
+            ShepardSums<Pack> s;
+            gather(s, i, g.position[i], kernel_, source(nb_->fluid, fluid_, false), term);
+            const auto [pressure, density] = ExtrapolatedPressure<D>::finish(s.sum, s.weight, eos_);
+            g.pressure[i] = pressure;
+            g.density[i] = density;
+        });
     }
 
     void no_slip_velocities() {
@@ -226,12 +241,13 @@ private:
         });
     }
 
-    // Pass 1 over the melt; returns the smallest Courant limit of Eq. 14.
-    double fluid_rates() {
+    // Pass 1 over the melt; returns the smallest Courant and force limits of Eq. 14 (the force
+    // limit without the viscous part, which the viscous pass adds).
+    std::pair<double, double> fluid_rates() {
         const FlowView<D>& f = fluid_;
         const bool av = c_.artificial_viscosity;
         const double alpha = av ? c_.av_alpha : 0, beta = av ? c_.av_beta : 0;
-        return min_over_particles(f.size, [&](std::size_t i) {
+        return min_pair_over_particles(f.size, [&](std::size_t i) {
             FluidSums<Pack> s;
             const real rho = f.density[i];
             s.v_i = broadcast<Pack>(f.velocity[i]);
@@ -252,7 +268,8 @@ private:
                 for (int a = 0; a < D; ++a) xs[a] = total(s.xsph[a]);
                 f.xsph_velocity.set(i, xs);
             }
-            return courant_time_step(kernel_.h, eos_.sound_speed(rho), alpha, beta, largest(s.max_approach));
+            return std::pair{courant_time_step(kernel_.h, eos_.sound_speed(rho), alpha, beta, largest(s.max_approach)),
+                             force_time_step(kernel_.h, norm(acc))};
         });
     }
 
@@ -267,19 +284,19 @@ private:
             if (c_.no_slip) gather(s, i, x, kernel_, source(nb_->wall, wall_, &g == &wall_), StrainRate{});
             g.strain_rate.set(i, StrainRate::finish<D>(s.strain, s.divergence));
         };
-        if (c_.no_slip)
-            for_each_particle_balanced(wall_.size, [&](std::size_t i) { if (wall_.sees_fluid[i] > 0) strain(wall_, i); });
-        for_each_particle_balanced(inlet_.size, [&](std::size_t i) {
-            if (near_fluid(nb_->inlet_near_fluid, nb_->inlet, inlet_, i)) strain(inlet_, i);
+        for_each_boundary_particle([&](const FlowView<D>& g, const std::vector<char>& near, const CellGrid<D>& grid, std::size_t i) {
+            const bool needed = &g == &wall_ ? c_.no_slip && wall_.sees_fluid[i] > 0 : near_fluid(near, grid, g, i);
+            if (needed) strain(g, i);
         });
     }
 
-    // Pass 2 over the melt: the viscous part of Eq. 6, which reads the neighbours' strain rates.
-    void viscous_rates() {
+    // Pass 2 over the melt: the viscous part of Eq. 6, which reads the neighbours' strain rates;
+    // returns the smallest force limit of Eq. 14.
+    double viscous_rates() {
         const FlowView<D>& f = fluid_;
         const ViscousStress term{real(c_.viscosity)};
         const real mu = real(c_.viscosity);
-        for_each_particle_balanced(f.size, [&](std::size_t i) {
+        return min_over_particles(f.size, [&](std::size_t i) {
             ViscousSums<Pack> s;
             const real rho = f.density[i];
             s.mu_over_rho2_i = mu / (rho * rho);
@@ -292,12 +309,8 @@ private:
             Vec<D> acc = f.acceleration[i];
             for (int a = 0; a < D; ++a) acc[a] += total(s.acceleration[a]);
             f.acceleration.set(i, acc);
+            return force_time_step(kernel_.h, norm(acc));
         });
-    }
-
-    double force_limit() const {
-        const FlowView<D>& f = fluid_;
-        return min_over_particles(f.size, [&](std::size_t i) { return force_time_step(kernel_.h, norm(f.acceleration[i])); });
     }
 
     // Eqs. 16-20: the MLS density replaces the density at t; the half-step density is shifted by
