@@ -74,6 +74,13 @@ struct FillSpec {
     bool operator==(const FillSpec&) const = default;
 };
 
+// A pressure sensor: the pressure of the melt at a point, written every step (probes.csv).
+struct ProbeSpec {
+    std::string name;            // the column's name; empty: probe_<index>
+    std::array<double, 3> at{};  // where [m]
+    bool operator==(const ProbeSpec&) const = default;
+};
+
 // What the run compares itself against; its figures go to summary.json.
 struct ValidationSpec {
     std::string type = "none";  // none | hydrostatic | dam_break | poiseuille
@@ -155,6 +162,7 @@ struct Case {
     std::vector<double> sheet_times;         // four-panel sheet; empty: time.output_times
     std::array<double, 3> view_direction{0, 0, -1};  // 3D pictures
     std::array<double, 3> view_up{0, 1, 0};
+    std::vector<ProbeSpec> probes;
     int threads = 0;  // 0: OpenMP default
 
     ValidationSpec validation;

@@ -245,14 +245,14 @@ void store_choices(CaseField field, const std::vector<std::size_t>& chosen, cons
 
 std::size_t item_count(CaseField list) {
     return std::visit([](auto* p) -> std::size_t {
-        if constexpr (requires { p->front().max; }) return p->size();
-        else throw std::logic_error("schema: an item_list row must address a list of boxes");
+        if constexpr (requires { p->front().max; } || requires { p->front().at; }) return p->size();
+        else throw std::logic_error("schema: an item_list row must address a list of boxes or probes");
     }, list);
 }
 
 void resize_items(CaseField list, std::size_t count) {
     std::visit([count](auto* p) {
-        if constexpr (requires { p->front().max; }) p->resize(count);
+        if constexpr (requires { p->front().max; } || requires { p->front().at; }) p->resize(count);
     }, list);
 }
 

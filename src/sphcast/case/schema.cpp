@@ -277,6 +277,14 @@ std::vector<CaseKey> make_table() {
         {.path = "output.sheet_times", .type = number_list, .default_yaml = "[]", .unit = "s",
          .doc = "Times of the panels of snapshots.png (up to 4); empty: time.output_times.",
          .field = SPHCAST_FIELD(c.sheet_times)},
+        {.path = "output.probes", .type = item_list, .default_yaml = "[]",
+         .doc = "Pressure sensors: the melt's pressure at each point every step, Shepard-interpolated from "
+                "the fluid within a kernel support (empty where there is none), in probes.csv.",
+         .field = SPHCAST_FIELD(c.probes)},
+        {.path = "output.probes[].at", .type = vector, .required = true, .example = "[0.1, 0]", .unit = "m",
+         .doc = "Where the sensor sits.", .field = SPHCAST_FIELD(c.probes[i].at)},
+        {.path = "output.probes[].name", .type = text, .default_yaml = "\"\"",
+         .doc = "Its column in probes.csv; empty: probe_<index>.", .field = SPHCAST_FIELD(c.probes[i].name)},
         {.path = "run.threads", .type = integer, .default_yaml = "0", .min = at_least(0),
          .doc = "Worker threads; 0 uses all cores.", .field = SPHCAST_FIELD(c.threads)},
 

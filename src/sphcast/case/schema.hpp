@@ -40,7 +40,7 @@ using CaseField = std::variant<std::string*, bool*, int*, double*, std::array<do
                                std::vector<double>*, std::vector<std::string>*,
                                std::array<bool, 3>*, WallSlip*, std::vector<FluidBoxSpec>*,
                                std::vector<WallBoxSpec>*, std::vector<WallPlaneSpec>*,
-                               std::vector<BoxSpec>*>;
+                               std::vector<BoxSpec>*, std::vector<ProbeSpec>*>;
 
 struct CaseKey {
     std::string_view path{};  // dotted; rows inside list items read "<list>[].<key>"

@@ -1,6 +1,7 @@
 #include "sphcast/output/csv.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
@@ -76,7 +77,8 @@ void CsvTable::add_row(const std::vector<double>& values) {
 
 std::string CsvTable::text() const {
     std::string out = joined_line(columns_, [](const std::string& c) { return c; });
-    for (const auto& row : rows_) out += joined_line(row, number_text);
+    for (const auto& row : rows_)
+        out += joined_line(row, [this](double x) { return blank_nan_ && std::isnan(x) ? std::string() : number_text(x); });
     return out;
 }
 

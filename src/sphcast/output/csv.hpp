@@ -11,6 +11,9 @@ public:
     // Column names may not contain ',', '"' or line breaks (std::invalid_argument).
     explicit CsvTable(std::vector<std::string> columns);
 
+    // Writes NaN as an empty field (a value that does not exist), not as "nan".
+    void write_nan_as_empty() { blank_nan_ = true; }
+
     // Throws std::invalid_argument unless values has one entry per column.
     void add_row(const std::vector<double>& values);
 
@@ -25,6 +28,7 @@ public:
 private:
     std::vector<std::string> columns_;
     std::vector<std::vector<double>> rows_;
+    bool blank_nan_ = false;
 };
 
 // Reads a numeric CSV with one header line; blank lines are skipped, "nan" and "inf" accepted.

@@ -11,6 +11,7 @@
 
 #include <omp.h>
 
+#include "sphcast/analysis/pressure_probe.hpp"
 #include "sphcast/case/reader.hpp"
 #include "sphcast/core/archive.hpp"
 #include "sphcast/core/error.hpp"
@@ -81,7 +82,18 @@ public:
         cavity_ = std::move(setup.cavity);
         if (cavity_ && c_.fill.enabled) fill_.emplace(c_, *cavity_);
         RunGuard<D> guard(c_, setup.particles);
-        Simulation<D> sim(solver_config_of(c_), std::move(setup.particles), setup.domain, std::move(setup.inlet));
+        Models<D> models;
+        if (!c_.probes.empty()) {
+            std::vector<Vec<D>> points;
+            for (const ProbeSpec& probe : c_.probes) {
+                Vec<D> x;
+                for (int a = 0; a < D; ++a) x[a] = real(probe.at[a]);
+                points.push_back(x);
+            }
+            probes_ = std::make_shared<PressureProbes<D>>(std::move(points), real(c_.h()));
+            models.push_back(probes_);
+        }
+        Simulation<D> sim(solver_config_of(c_), std::move(setup.particles), setup.domain, std::move(setup.inlet), models);
         probe_ = make_validation_probe<D>(c_);
         RunOutputs<D> outputs(c_, o_.out_dir, o_.write_files, cavity_);
         State state{sim, outputs, *this};
@@ -133,6 +145,7 @@ public:
         r.figures = run_figures<D>(c_, sim, timing, cavity_, fill_ ? &*fill_ : nullptr, probe_.get());
         if (o_.write_files) {
             if (fill_) fill_->write(o_.out_dir, c_.write_png, c_.picture_width);
+            write_probes();
             outputs.write_sheet();
             write_summary(o_.out_dir / "summary.json", c_, r.figures);
         }
@@ -164,11 +177,26 @@ private:
             if constexpr (A::loading)
                 if (bool(has_probe) != (run.probe_ != nullptr)) a.fail("the saved run and this case differ in having a validation probe");
             if (run.probe_) run.probe_->archive(a);
+            if (run.probes_) a(*run.probes_);
         }
     };
 
+    // probes.csv: the time and each pressure sensor's reading [Pa] at every step; an empty
+    // field where no fluid was within reach of the sensor.
+    void write_probes() const {
+        if (!probes_ || !o_.write_files) return;
+        std::vector<std::string> columns{"time"};
+        for (std::size_t k = 0; k < c_.probes.size(); ++k)
+            columns.push_back(c_.probes[k].name.empty() ? "probe_" + std::to_string(k) : c_.probes[k].name);
+        CsvTable table(columns);
+        table.write_nan_as_empty();
+        for (const auto& row : probes_->rows()) table.add_row(row);
+        table.write(o_.out_dir / "probes.csv");
+    }
+
     void write_outputs(const Simulation<D>& sim, RunOutputs<D>& outputs) {
         outputs.write(sim, fill_ ? &*fill_ : nullptr);
+        write_probes();
         if (o_.verbose) o_.verbose("snapshot at t = " + std::to_string(sim.time()) + " s");
     }
 
@@ -195,6 +223,7 @@ private:
     std::optional<Cavity<D>> cavity_;
     std::optional<FillMonitor<D>> fill_;
     std::unique_ptr<ValidationProbe<D>> probe_;  // validation.type, if any
+    std::shared_ptr<PressureProbes<D>> probes_;  // output.probes, if any
     double next_output_ = 0;
     double particle_steps_ = 0;
     double wall_seconds_ = 0;  // of the run so far, at the last checkpoint

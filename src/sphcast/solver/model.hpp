@@ -17,8 +17,9 @@ public:
     virtual ~Model() = default;
     // The fields the model's terms read and write, declared on each group.
     virtual void declare_fields(Particles<D>& p) const = 0;
-    // Its rates at time t, after the scheme's passes have summed theirs.
-    virtual void rates(Particles<D>& p, const Neighbours<D>& n) = 0;
+    // Its rates at time t, after the scheme's passes have summed theirs (the state, the
+    // pressures and the neighbour search are those of time t).
+    virtual void rates(Particles<D>& p, const Neighbours<D>& n, double time) = 0;
 };
 
 template <int D>

@@ -69,7 +69,7 @@ void Simulation<D>::step(double t_limit) {
     nb_.inlet_near_fluid = nb_.inlet.cells_near(fluid_x, p_.fluid.size());
 
     const StepLimits limits = scheme_->rates(p_, nb_, steps_);
-    for (const auto& m : models_) m->rates(p_, nb_);
+    for (const auto& m : models_) m->rates(p_, nb_, time_);
     density_deviation_ = limits.density_deviation;
     max_density_deviation_ = std::max(max_density_deviation_, density_deviation_);
 
