@@ -21,3 +21,4 @@ validation:
   column_width: 0.05715
   column_height: 0.1143
   data: data/martin_moyce_n2_front.csv
+  height_data: data/martin_moyce_n2_height.csv

@@ -246,12 +246,39 @@ TEST(DamBreakFront, NoFluidGivesNaNAndBadArgumentsThrow) {
     EXPECT_THROW(dam_break_front<2>(p.fluid, 0.01, 0.0, 0), InputError);
 }
 
-TEST(DamBreakFront, LargeSetIsFast) {
-    // 250k particles: an O(N^2) search would take minutes here.
+// A 250 k-particle block (an O(N^2) search would not end): its front is its last column.
+TEST(DamBreakFront, LargeBlockFrontIsItsLastColumn) {
     const double dx = 0.001;
     Particles<2> p = empty_particles<2>();
     add_block<2>(p, dx, {500, 500});
     EXPECT_NEAR(dam_break_front<2>(p.fluid, dx, 0.0), 0.4995, 1e-6);
+}
+
+// The residual height is the top of the first column of fluid from the back wall, the
+// particles' tops half a spacing above their centres; the taller spray further on is ignored.
+TEST(DamBreakHeight, TopOfTheColumnAtTheBackWall) {
+    const double dx = 0.01;
+    Particles<2> p = empty_particles<2>();
+    add_block<2>(p, dx, {20, 40});
+    add_drop<2>(p, {0.05, 0.8});
+    EXPECT_NEAR(dam_break_height<2>(p.fluid, dx, 0.0, 0.0), 0.40, 1e-6);
+    EXPECT_NEAR(dam_break_height<2>(p.fluid, dx, 0.0, 0.1), 0.30, 1e-6);
+    EXPECT_TRUE(std::isnan(dam_break_height<2>(p.fluid, dx, 0.5, 0.0)));  // no fluid by that wall
+}
+
+// Against Martin & Moyce's height data: none for the data itself, 10 % for data 10 % higher,
+// over the rows the run covers only.
+TEST(CompareHeight, RelativeErrorOverTheCoveredRows) {
+    const auto data = read_two_column_csv(std::string(SPHCAST_SOURCE_DIR) + "/cases/data/martin_moyce_n2_height.csv", "tau", "H");
+    ASSERT_EQ(data.size(), 17u);
+    EXPECT_DOUBLE_EQ(compare_height(data, data).rms, 0.0);
+    std::vector<FrontSample> high;
+    for (const FrontSample& r : data)
+        if (r.T <= 2.6) high.push_back({r.T, 1.1 * r.Z});
+    const HeightMetrics m = compare_height(high, data);
+    EXPECT_NEAR(m.rms, 0.1, 1e-9);
+    EXPECT_NEAR(m.max, 0.1, 1e-9);
+    EXPECT_EQ(m.points, 11);
 }
 
 // The sums read the fluid group's predicted velocity and density at t, not the half-step ones

@@ -40,13 +40,17 @@ TEST(Validation, HydrostaticTank3D) {
 }
 
 // Dam-break front against Martin & Moyce: front speed over 1.4 <= T <= 3 within 3 %, RMS
-// after the best shift in [0, 0.4] within 4 %, raw RMS within 15 %, no leaks.
+// after the best shift in [0, 0.4] within 4 %, raw RMS within 15 %; the column's residual
+// height at the back wall H(tau) against their height data within 5 % RMS over the at least
+// 10 rows the run covers (tau <= 2.6); no leaks.
 void expect_front_matches_martin_moyce(const RunReport& r, double density_bar) {
     EXPECT_NEAR(r.at("dam_break_speed_exp"), 1.298, 0.002);
     EXPECT_LT(std::abs(r.at("dam_break_speed_error")), 0.03);
     EXPECT_LE(r.at("dam_break_shifted_rms"), 0.04);
     EXPECT_LE(r.at("dam_break_raw_rms"), 0.15);
     EXPECT_GE(r.at("dam_break_points"), 12.0);
+    EXPECT_LE(r.at("dam_break_height_rms"), 0.05);
+    EXPECT_GE(r.at("dam_break_height_points"), 10.0);
     EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
     EXPECT_LT(r.at("max_density_deviation"), density_bar);
 }

@@ -213,22 +213,23 @@ FrontMetrics compare_front(const std::vector<FrontSample>& sim, const std::vecto
     return m;
 }
 
-std::vector<FrontSample> read_front_csv(const std::string& path) {
+std::vector<FrontSample> read_two_column_csv(const std::string& path, const std::string& first, const std::string& second) {
     std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open the front data file");
+    if (!in) throw InputError(path + ": cannot open the data file");
     std::string line;
     int line_no = 0;
+    const std::string header_text = first + "," + second;
     const auto fail = [&](const std::string& why) {
         throw InputError(path + ":" + std::to_string(line_no) + ": " + why);
     };
 
     ++line_no;
-    if (!std::getline(in, line)) fail("empty file, expected the header 'T,Z'");
+    if (!std::getline(in, line)) fail("empty file, expected the header '" + header_text + "'");
     const std::string_view header = trim(line);
     const auto comma = header.find(',');
-    if (comma == std::string_view::npos || trim(header.substr(0, comma)) != "T" ||
-        trim(header.substr(comma + 1)) != "Z")
-        fail("expected the header 'T,Z'");
+    if (comma == std::string_view::npos || trim(header.substr(0, comma)) != first ||
+        trim(header.substr(comma + 1)) != second)
+        fail("expected the header '" + header_text + "'");
 
     std::vector<FrontSample> rows;
     while (std::getline(in, line)) {
@@ -239,13 +240,40 @@ std::vector<FrontSample> read_front_csv(const std::string& path) {
         FrontSample s{};
         if (sep == std::string_view::npos || !parse_double(text.substr(0, sep), s.T) ||
             !parse_double(text.substr(sep + 1), s.Z))
-            fail("expected two numbers 'T,Z', got '" + std::string(text) + "'");
-        if (!rows.empty() && !(s.T > rows.back().T)) fail("T must increase strictly");
+            fail("expected two numbers '" + header_text + "', got '" + std::string(text) + "'");
+        if (!rows.empty() && !(s.T > rows.back().T)) fail(first + " must increase strictly");
         rows.push_back(s);
     }
     if (in.bad()) fail("read error");
     if (rows.empty()) fail("no data rows");
     return rows;
+}
+
+std::vector<FrontSample> read_front_csv(const std::string& path) { return read_two_column_csv(path, "T", "Z"); }
+
+template <int D>
+double dam_break_height(const ParticleGroup& fluid, double spacing, double back_x, double floor_y, int up_axis) {
+    const VectorRef<D> x = vector_field<D>(fluid, "position");
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+        if (!finite_position(x[i]) || x.c[0][i] - back_x >= 1.5 * spacing) continue;
+        top = std::max(top, double(x.c[up_axis][i]));
+    }
+    return std::isfinite(top) ? top + 0.5 * spacing - floor_y : std::numeric_limits<double>::quiet_NaN();
+}
+
+template double dam_break_height<2>(const ParticleGroup&, double, double, double, int);
+template double dam_break_height<3>(const ParticleGroup&, double, double, double, int);
+
+HeightMetrics compare_height(const std::vector<FrontSample>& sim, const std::vector<FrontSample>& experiment) {
+    check_increasing(sim);
+    std::vector<FrontSample> rows;
+    if (!sim.empty())
+        for (const FrontSample& r : experiment)
+            if (r.T >= sim.front().T && r.T <= sim.back().T) rows.push_back(r);
+    if (rows.empty()) throw InputError("compare_height: the simulation covers none of the experimental rows");
+    const RelativeError e = relative_error(sim, rows, 0);
+    return {e.rms, e.max, int(rows.size())};
 }
 
 }  // namespace sphcast

@@ -53,5 +53,22 @@ FrontMetrics compare_front(const std::vector<FrontSample>& sim, const std::vecto
 // Reads a "T,Z" CSV with that header line and strictly increasing T. Blank lines are
 // skipped. Throws InputError naming the file and line on unreadable or bad content.
 std::vector<FrontSample> read_front_csv(const std::string& path);
+// The same for any two named columns, e.g. the height data "tau,H" (held as T and Z).
+std::vector<FrontSample> read_two_column_csv(const std::string& path, const std::string& first, const std::string& second);
+
+// The residual height of the column at the back wall (Martin & Moyce's h): the top of the
+// fluid in the first column of particles from the wall at back_x, from the floor at floor_y
+// (a particle's top is half a spacing above its centre). NaN without fluid there.
+template <int D>
+double dam_break_height(const ParticleGroup& fluid, double spacing, double back_x, double floor_y, int up_axis = D - 1);
+
+struct HeightMetrics {
+    double rms;  // RMS of (H_sim - H_exp) / H_exp over the experimental rows the run covers
+    double max;  // largest |relative error|
+    int points;
+};
+
+// Compares a simulated height history H(tau) (as T, Z) with the experiment's, unshifted.
+HeightMetrics compare_height(const std::vector<FrontSample>& sim, const std::vector<FrontSample>& experiment);
 
 }  // namespace sphcast

@@ -88,6 +88,7 @@ struct ValidationSpec {
     double column_height = 0;   // dam break: 2a; hydrostatic: H
     double gap = 0;             // poiseuille: plate gap L
     std::string data;           // dam break: front CSV (T,Z)
+    std::string height_data;    // dam break: residual height CSV (tau,H); empty: not compared
     bool operator==(const ValidationSpec&) const = default;
 };
 

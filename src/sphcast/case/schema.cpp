@@ -304,6 +304,9 @@ std::vector<CaseKey> make_table() {
         {.path = "validation.data", .type = path, .default_yaml = "\"\"",
          .doc = "Reference CSV, relative to the case file; must exist if given.",
          .field = SPHCAST_FIELD(c.validation.data)},
+        {.path = "validation.height_data", .type = path, .default_yaml = "\"\"",
+         .doc = "Dam break: residual column height at the back wall (CSV tau,H; Martin & Moyce), compared too.",
+         .field = SPHCAST_FIELD(c.validation.height_data)},
     };
 }
 

@@ -92,12 +92,17 @@ public:
         if (!(a_ > 0)) throw InputError(c.source_file + ": validation.column_width must be > 0 for a dam break");
         if (c.validation.data.empty()) throw InputError(c.source_file + ": validation.data (the T,Z front CSV) is required for a dam break");
         experiment_ = read_front_csv(c.validation.data);
+        if (!c.validation.height_data.empty()) height_experiment_ = read_two_column_csv(c.validation.height_data, "tau", "H");
     }
 
     void sample(double time, const Particles<D>& p) override {
+        const double T = (time - c_.start_time) * std::sqrt(2 * g_ / a_);
+        if (!height_experiment_.empty() && (height_.empty() || T / std::sqrt(2.0) > height_.back().T)) {
+            const double h = dam_break_height<D>(p.fluid, c_.spacing, tank_.min[0], tank_.min[D - 1], D - 1);
+            if (std::isfinite(h)) height_.push_back({T / std::sqrt(2.0), h / (2 * a_)});  // tau = t sqrt(g / a), H = h / 2a
+        }
         const double z = dam_break_front<D>(p.fluid, c_.spacing, tank_.min[D - 1], D - 1);
         if (!std::isfinite(z)) return;
-        const double T = (time - c_.start_time) * std::sqrt(2 * g_ / a_);
         if (!front_.empty() && T <= front_.back().T) return;
         // The front is a particle centre; the fluid's edge lies half a spacing further on.
         front_.push_back({T, (z + 0.5 * c_.spacing - tank_.min[0]) / a_});
@@ -113,16 +118,22 @@ public:
         f["dam_break_best_shift"] = m.best_shift;
         f["dam_break_shifted_rms"] = m.shifted_rms;
         f["dam_break_points"] = m.points;
+        if (height_experiment_.empty()) return;
+        const HeightMetrics h = compare_height(height_, height_experiment_);
+        f["dam_break_height_rms"] = h.rms;
+        f["dam_break_height_max"] = h.max;
+        f["dam_break_height_points"] = h.points;
     }
 
     template <class A>
-    void state(A& a) { a(front_); }
+    void state(A& a) { a(front_); a(height_); }
 
 private:
     const Case& c_;
     const WallBoxSpec& tank_;
     double a_, g_;
     std::vector<FrontSample> experiment_, front_;
+    std::vector<FrontSample> height_experiment_, height_;  // (tau, H)
 };
 
 // Plane Poiseuille flow: velocity profile u(y) against the start-up series, L2 relative to the peak.
