@@ -256,7 +256,8 @@ double dam_break_height(const ParticleGroup& fluid, double spacing, double back_
     const VectorRef<D> x = vector_field<D>(fluid, "position");
     double top = -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < fluid.size(); ++i) {
-        if (!finite_position(x[i]) || x.c[0][i] - back_x >= 1.5 * spacing) continue;
+        const double from_wall = x.c[0][i] - back_x;
+        if (!finite_position(x[i]) || from_wall < -0.5 * spacing || from_wall >= 1.5 * spacing) continue;
         top = std::max(top, double(x.c[up_axis][i]));
     }
     return std::isfinite(top) ? top + 0.5 * spacing - floor_y : std::numeric_limits<double>::quiet_NaN();
