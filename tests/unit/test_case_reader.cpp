@@ -402,7 +402,7 @@ TEST(CaseReaderErrors, UnknownChoices) {
          "bad.yaml:14:42", "geometry.wall_planes[0].fluid_side", "must be 1 or -1 (got 0)",
          "fluid_side: 1"},
         {minimal + "validation:\n  type: dambreak", "bad.yaml:14:9", "validation.type",
-         "expected one of 'none', 'hydrostatic', 'dam_break', 'poiseuille' (got dambreak)",
+         "expected one of 'none', 'hydrostatic', 'dam_break', 'poiseuille', 'stagnation' (got dambreak)",
          "type: none"},
     });
 }

@@ -83,12 +83,13 @@ struct ProbeSpec {
 
 // What the run compares itself against; its figures go to summary.json.
 struct ValidationSpec {
-    std::string type = "none";  // none | hydrostatic | dam_break | poiseuille
+    std::string type = "none";  // none | hydrostatic | dam_break | poiseuille | stagnation
     double column_width = 0;    // dam break: a
     double column_height = 0;   // dam break: 2a; hydrostatic: H
     double gap = 0;             // poiseuille: plate gap L
     std::string data;           // dam break: front CSV (T,Z)
     std::string height_data;    // dam break: residual height CSV (tau,H); empty: not compared
+    double steady_from = 0;     // stagnation: averaging from this time on
     bool operator==(const ValidationSpec&) const = default;
 };
 
@@ -119,6 +120,7 @@ struct Case {
     // numerics
     std::string scheme = "paper";  // the preset of the numerics' defaults: paper | modern
     std::string kernel = "cubic_spline";         // cubic_spline | wendland_c2
+    std::string flux = "paper";                  // paper | riemann
     std::string density_diffusion = "none";      // none | molteni | fourtakas
     double density_diffusion_delta = 0.1;
     bool artificial_viscosity = true;

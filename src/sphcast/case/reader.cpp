@@ -526,6 +526,11 @@ private:
         check_boxes("geometry.outlets", case_.outlets);
         check_inlet();
         check_geometry_file();
+        if (case_.validation.type == "stagnation" && (case_.probes.empty() || !case_.inlet.active()))
+            fail(where_given("validation.type"), "validation.type",
+                 "'stagnation' compares the first of output.probes with the inlet jet's stagnation pressure, but the case has " +
+                     std::string(case_.probes.empty() ? "no output.probes" : "no inlet"),
+                 "Add a probe at the stagnation point (output.probes: [{at: [...]}]) and an inlet, or choose another validation.type.");
     }
 
     // The drawing's format must suit the dimension: DXF outlines in 2D, CAD solids in 3D.

@@ -73,6 +73,11 @@ std::vector<CaseKey> make_table() {
          .choices = {"cubic_spline", "wendland_c2"},
          .doc = "Smoothing kernel: the paper's cubic spline (Eq. 4) or Wendland C2.",
          .field = SPHCAST_FIELD(c.kernel)},
+        {.path = "numerics.flux", .type = choice, .default_yaml = "paper", .choices = {"paper", "riemann"},
+         .doc = "Pressure and mass exchange between fluid particles: the paper's Eqs. 5-7, or the low-dissipation "
+                "Riemann solver of Zhang, Hu & Adams (2017), which replaces Eq. 6's pressure part, the artificial "
+                "viscosity and the density diffusion between fluid particles.",
+         .field = SPHCAST_FIELD(c.flux)},
         {.path = "numerics.density_diffusion.type", .type = choice, .default_yaml = "none",
          .choices = {"none", "molteni", "fourtakas"},
          .doc = "Density diffusion in the continuity equation: Molteni & Colagrossi (2009), or with "
@@ -289,8 +294,9 @@ std::vector<CaseKey> make_table() {
          .doc = "Worker threads; 0 uses all cores.", .field = SPHCAST_FIELD(c.threads)},
 
         {.path = "validation.type", .type = choice, .default_yaml = "none",
-         .choices = {"none", "hydrostatic", "dam_break", "poiseuille"},
-         .doc = "Reference solution to compare against.",
+         .choices = {"none", "hydrostatic", "dam_break", "poiseuille", "stagnation"},
+         .doc = "Reference solution to compare against; stagnation: the first of output.probes against the "
+                "stagnation pressure rho0 U^2 / 2 of the inlet's jet, from validation.steady_from on.",
          .field = SPHCAST_FIELD(c.validation.type)},
         {.path = "validation.column_width", .type = number, .default_yaml = "0",
          .min = at_least(0), .unit = "m", .doc = "Dam break: initial column width a.",
@@ -301,6 +307,9 @@ std::vector<CaseKey> make_table() {
         {.path = "validation.gap", .type = number, .default_yaml = "0", .min = at_least(0),
          .unit = "m", .doc = "Poiseuille: gap between the plates.",
          .field = SPHCAST_FIELD(c.validation.gap)},
+        {.path = "validation.steady_from", .type = number, .default_yaml = "0", .min = at_least(0), .unit = "s",
+         .doc = "Stagnation: the time from which the flow is steady and the probe is averaged.",
+         .field = SPHCAST_FIELD(c.validation.steady_from)},
         {.path = "validation.data", .type = path, .default_yaml = "\"\"",
          .doc = "Reference CSV, relative to the case file; must exist if given.",
          .field = SPHCAST_FIELD(c.validation.data)},

@@ -67,6 +67,8 @@ inline void max_where(const PackMask& m, Pack& running, const Pack& value) {
 inline float sqrt_of(float x) { return std::sqrt(x); }
 inline Pack sqrt_of(const Pack& x) { return stdx::sqrt(x); }
 inline float max_of(float a, float b) { return a > b ? a : b; }
+inline float min_of(float a, float b) { return a < b ? a : b; }
+inline Pack min_of(const Pack& a, const Pack& b) { return stdx::min(a, b); }
 inline Pack max_of(const Pack& a, const Pack& b) { return stdx::max(a, b); }
 
 // For the few sums that must be carried in double (the MLS filter): f(l) for each lane l the

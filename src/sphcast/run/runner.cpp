@@ -143,6 +143,7 @@ public:
         const RunClock timing{wall_before_ + seconds(), particle_steps_};
         RunReport r;
         r.figures = run_figures<D>(c_, sim, timing, cavity_, fill_ ? &*fill_ : nullptr, probe_.get());
+        if (c_.validation.type == "stagnation") add_stagnation_figures(r.figures);
         if (o_.write_files) {
             if (fill_) fill_->write(o_.out_dir, c_.write_png, c_.picture_width);
             write_probes();
@@ -180,6 +181,26 @@ private:
             if (run.probes_) a(*run.probes_);
         }
     };
+
+    // A jet on a plate: the first probe's mean and scatter over the steady window against the
+    // stagnation pressure rho0 U^2 / 2 of the inlet's velocity at the end.
+    void add_stagnation_figures(Figures& f) const {
+        const double u = f.at("gate_velocity_end"), expected = 0.5 * c_.density * u * u;
+        double sum = 0, sum2 = 0;
+        std::size_t n = 0;
+        for (const auto& row : probes_->rows()) {
+            if (row[0] < c_.validation.steady_from || !std::isfinite(row[1])) continue;
+            sum += row[1];
+            sum2 += row[1] * row[1];
+            ++n;
+        }
+        const double mean = n ? sum / double(n) : std::nan(""), var = n ? sum2 / double(n) - mean * mean : std::nan("");
+        f["stagnation_expected_pressure"] = expected;
+        f["stagnation_pressure"] = mean;
+        f["stagnation_error"] = mean / expected - 1;
+        f["stagnation_noise"] = std::sqrt(std::max(0.0, var)) / expected;
+        f["stagnation_samples"] = double(n);
+    }
 
     // probes.csv: the time and each pressure sensor's reading [Pa] at every step; an empty
     // field where no fluid was within reach of the sensor.

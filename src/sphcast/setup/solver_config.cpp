@@ -9,6 +9,7 @@ SolverConfig solver_config_of(const Case& c) {
                           : c.density_diffusion == "fourtakas" ? DensityDiffusionChoice::fourtakas
                                                                : DensityDiffusionChoice::none;
     s.density_diffusion_delta = c.density_diffusion_delta;
+    s.flux = c.flux == "riemann" ? FluxChoice::riemann : FluxChoice::paper;
     s.spacing = c.spacing;
     s.h = double(real(c.h()));
     s.rest_density = c.density;

@@ -16,6 +16,11 @@ enum class KernelChoice { cubic_spline, wendland_c2 };
 // Density diffusion in the continuity equation (physics/density_diffusion.hpp).
 enum class DensityDiffusionChoice { none, molteni, fourtakas };
 
+// How the melt's particles exchange pressure and mass: the paper's Eqs. 5-7, or the Riemann
+// solver of Zhang, Hu & Adams 2017 (physics/riemann.hpp), which replaces the pressure part of
+// Eq. 6, the artificial viscosity and the density diffusion between fluid particles.
+enum class FluxChoice { paper, riemann };
+
 struct OutletBox {
     std::array<double, 3> min{}, max{};
 };
@@ -31,6 +36,7 @@ struct SolverConfig {
     bool artificial_viscosity = true;
     double av_alpha = 0.1, av_beta = 0;   // Eq. 7
     double xsph_epsilon = 0.3;     // Eq. 21 (0: off)
+    FluxChoice flux = FluxChoice::paper;
     DensityDiffusionChoice density_diffusion = DensityDiffusionChoice::none;
     double density_diffusion_delta = 0.1;
     bool mls = true;               // Eqs. 16-20 every mls_interval steps

@@ -40,6 +40,7 @@
 #include "sphcast/physics/mls.hpp"
 #include "sphcast/physics/momentum.hpp"
 #include "sphcast/physics/no_slip.hpp"
+#include "sphcast/physics/riemann.hpp"
 #include "sphcast/physics/strain_rate.hpp"
 #include "sphcast/physics/wall_pressure.hpp"
 #include "sphcast/physics/xsph.hpp"
@@ -54,7 +55,7 @@ public:
     template <class R>
     struct FluidSums {
         Vec<D, R> v_i;
-        R rho_i, c_i, p_over_rho2_i;
+        R rho_i, c_i, p_i, p_over_rho2_i;
         R density_rate{};                       // Eq. 5
         SymTensor<D, R> strain{};               // for Eq. 6
         R divergence{};
@@ -96,21 +97,25 @@ public:
         const real delta = real(c.density_diffusion_delta);
         const DensityDiffusion<D, false> molteni{delta, real(c.h), real(c.sound_speed), gravity_, eos_};
         const DensityDiffusion<D, true> fourtakas{delta, real(c.h), real(c.sound_speed), gravity_, eos_};
-        const int diffusion = int(c.density_diffusion);
+        // 0-2: the paper's flux with the density diffusion of that DensityDiffusionChoice; 3: Riemann.
+        const int flux = c.flux == FluxChoice::riemann ? 3 : int(c.density_diffusion);
+        const RiemannFlux riemann{eos_};
         const WallRepulsion walls{c.lj};
         const InletRepulsion control{c.lj};
         // Pass 1 for the melt: what acts from each group.
-        with_choice<3>([&](auto diffusion_kind) {
+        with_choice<4>([&](auto flux_kind) {
         with_flags([&](auto use_av, auto use_xsph) {
-            constexpr bool with_av = decltype(use_av)::value, with_xsph = decltype(use_xsph)::value;
-            constexpr auto kind = DensityDiffusionChoice(decltype(diffusion_kind)::value);
-            constexpr bool with_diffusion = kind == DensityDiffusionChoice::molteni;
-            constexpr bool with_hydrostatic = kind == DensityDiffusionChoice::fourtakas;
+            constexpr int kind = decltype(flux_kind)::value;
+            constexpr bool with_riemann = kind == 3, with_paper = !with_riemann;
+            constexpr bool with_av = decltype(use_av)::value && with_paper, with_xsph = decltype(use_xsph)::value;
+            constexpr bool with_diffusion = kind == int(DensityDiffusionChoice::molteni);
+            constexpr bool with_hydrostatic = kind == int(DensityDiffusionChoice::fourtakas);
             auto moving = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x, const CellGrid<D>& grid,
                                     const FlowView<D>& j, bool self, const auto&... more) {
-                gather(s, i, x, kernel_, source(grid, j, self), Continuity{}, StrainRate{}, PressureGradient{},
-                       term_if<with_av>(av), term_if<with_xsph>(xsph), term_if<with_diffusion>(molteni),
-                       term_if<with_hydrostatic>(fourtakas), more...);
+                gather(s, i, x, kernel_, source(grid, j, self), StrainRate{}, term_if<with_paper>(Continuity{}),
+                       term_if<with_paper>(PressureGradient{}), term_if<with_av>(av), term_if<with_riemann>(riemann),
+                       term_if<with_xsph>(xsph), term_if<with_diffusion>(molteni), term_if<with_hydrostatic>(fourtakas),
+                       more...);
             };
             from_fluid_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
                 moving(s, i, x, nb_->fluid, fluid_, true);
@@ -119,7 +124,7 @@ public:
                 moving(s, i, x, nb_->inlet, inlet_, false, control);
             };
         }, c.artificial_viscosity, c.xsph_epsilon > 0);
-        }, diffusion);
+        }, flux);
         with_flags([&](auto use_wall_pressure, auto use_no_slip) {
             constexpr bool pushes = decltype(use_wall_pressure)::value, shears = decltype(use_no_slip)::value;
             from_wall_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
@@ -253,6 +258,7 @@ private:
             s.v_i = broadcast<Pack>(f.velocity[i]);
             s.rho_i = rho;
             s.c_i = eos_.sound_speed(rho);
+            s.p_i = f.pressure[i];
             s.p_over_rho2_i = f.pressure[i] / (rho * rho);
             const Vec<D> x = f.position[i];
             from_fluid_(s, i, x);
