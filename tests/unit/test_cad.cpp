@@ -433,7 +433,7 @@ TEST(SurfaceWalls, InletOpeningWithFeedingDuct) {
     check_inlet_patch(m, inlet, dp, "cube.step");
     const WallPoints w = surface_wall_points(m, {dp, 3, inlet, 6 * mm});
     // Inlet particles on the patch and up to the end of the duct keep 0.4 dp from every wall
-    // (the die face's rim points may sit up to dp/10 inside the rim, 0.5 dp from the lattice).
+    // (the die face's rim points sit on the rim, 0.5 dp from the lattice).
     double closest = 1e9;
     for (const Vec3d& x0 : inlet_lattice(inlet, dp))
         for (int j = 0; j <= 6; ++j) {

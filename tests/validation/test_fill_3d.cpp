@@ -1,16 +1,15 @@
 // 3D filling through the paper's inlet on CAD dies: a die the project does not ship, built
-// here with gmsh (a block with a round boss on top, so nothing is tuned to the two paper
-// dies), fed through a rectangular gate at 5 m/s, and coarse runs of the paper's two dies
-// (cases/die_model1_3d.yaml, die_model2_3d.yaml). For each: the injected volume follows
-// velocity x gate area exactly, the mass balance is exact, no particle leaves the cavity,
-// and the occupancy grid's fill fraction follows the injected volume until the die is
-// nearly full: each sample within 10 % once the melt has left the thin jet or runners (a
-// quarter to a half of the volume, per die), and its growth rate, fitted over the samples,
-// within a bar of u A / V.
+// with gmsh (tests/support/boss_die.hpp: a block with a round boss on top, so nothing is
+// tuned to the two paper dies), fed through a rectangular gate at 5 m/s, and coarse runs of
+// the paper's two dies (cases/die_model1_3d.yaml, die_model2_3d.yaml). For each: the
+// injected volume follows velocity x gate area exactly, the mass balance is exact, no
+// particle leaves the cavity, and the occupancy grid's fill fraction follows the injected
+// volume until the die is nearly full: each sample within 10 % once the melt has left the
+// thin jet or runners (a quarter to a half of the volume, per die), and its growth rate,
+// fitted over the samples, within a bar of u A / V.
 // At coarse spacings the occupancy cells along the free surface make the fill fraction run
 // some per cent ahead of the injected volume late in the fill.
 #include <gtest/gtest.h>
-#include <gmsh.h>
 
 #include <cmath>
 #include <cstdio>
@@ -19,33 +18,16 @@
 #include <vector>
 
 #include "sphcast/case/reader.hpp"
-#include "sphcast/geometry/gmsh_session.hpp"
 #include "sphcast/run/fill_monitor.hpp"
 #include "sphcast/setup/case_setup.hpp"
 #include "sphcast/setup/solver_config.hpp"
 #include "sphcast/solver/simulation.hpp"
+#include "../support/boss_die.hpp"
 
 namespace {
 
 using namespace sphcast;
 namespace fs = std::filesystem;
-
-// A 40 x 20 x 10 mm block with a cylinder of radius 6 mm, 8 mm high, standing on it, as STEP.
-fs::path boss_die_step() {
-    const fs::path dir = fs::temp_directory_path() / "sphcast_fill_3d";
-    fs::create_directories(dir);
-    const fs::path file = dir / "boss_die.step";
-    GmshSession session;
-    gmsh::model::add("boss_die");
-    const int block = gmsh::model::occ::addBox(0, 0, 0, 40, 20, 10);
-    const int boss = gmsh::model::occ::addCylinder(28, 10, 10, 0, 0, 8, 6);
-    std::vector<std::pair<int, int>> out;
-    std::vector<std::vector<std::pair<int, int>>> map;
-    gmsh::model::occ::fuse({{3, block}}, {{3, boss}}, out, map);
-    gmsh::model::occ::synchronize();
-    gmsh::write(file.string());
-    return file;
-}
 
 // Runs c, checks the fill fraction at six times up to `last_fraction` of the fill time
 // (each within 10 % once `judged_from` of the volume is injected) and the invariants above;
@@ -93,7 +75,7 @@ void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, do
 }
 
 TEST(Fill3D, DieBuiltInTheTestFillsAtTheInletFlowRate) {
-    const fs::path die = boss_die_step();
+    const fs::path die = test::boss_die_step();
     const Case c = read_case_text(R"(
 name: boss_die
 dimension: 3
@@ -120,18 +102,19 @@ Case paper_die(const std::string& name, double spacing, std::vector<std::string>
 }
 
 // Model 1 at 2.5 mm, 4 x 4 particles across its 10 mm runner: in the runner and fan gate
-// the grid counts 15 % less than was injected (0.254 at 0.300); from 45 % on it agrees
-// within 6 %.
+// the grid counts 14 % less than was injected (0.259 at 0.300); from 45 % on it agrees
+// within 8 %.
 TEST(Fill3D, PaperDieModel1FillsAtTheInletFlowRate) {
     expect_fills_at_the_inlet_flow_rate(paper_die("die_model1_3d", 0.0025), 0.9, 0.4, 0.10);
 }
 
-// Model 2 at 3 mm (26 401 wall particles, 1 567 fluid when full), its case's c0 = 300 m/s
-// for the 20-30 m/s gate jets, with free-slip walls: the no-slip passes over its 17 walls per
-// fluid particle make the run 5 times longer (8 min here). At 9 m/s the wall shear barely
-// matters: the two runs' fill fractions differ by at most 0.010 at every 5 ms output up to
-// 40 ms (0.907 against 0.897). The grid runs 11 % behind the injected volume while the
-// melt climbs the sprue and crosses the runner (0.40 at 0.45) and 6-7 % behind in the cup.
+// Model 2 at 3 mm (12 898 wall particles, 1 567 fluid when full), its case's c0 = 300 m/s
+// for the 20-30 m/s gate jets, with free-slip walls: with the wall set 3 times a lattice's
+// (26 401, 17 walls per fluid particle) the no-slip passes made the run 5 times longer, and
+// at 9 m/s the wall shear barely mattered: the two runs' fill fractions differed by at most
+// 0.010 at every 5 ms output up to 40 ms (0.907 against 0.897). The grid runs 9 % behind the
+// injected volume while the melt climbs the sprue and crosses the runner (0.41 at 0.45) and
+// 6 % behind in the cup.
 TEST(Fill3D, PaperDieModel2FillsAtTheInletFlowRate) {
     expect_fills_at_the_inlet_flow_rate(paper_die("die_model2_3d", 0.003, {"walls.slip=free-slip"}), 0.9, 0.5, 0.10);
 }

@@ -117,38 +117,43 @@ Gate<D> gate_of(const Case& c, const Die<D>& die) {
     return g;
 }
 
-// A wall particle placed from the drawn surface (x on it or behind it, inward normal n, depth
-// behind it) sits half a spacing further out than the paper's "on the wall", so that the
+// Wall particles sit half a spacing further out than the paper's "on the wall", so that the
 // fluid particles' own volumes (dp wide, centred half a spacing in from the drawn wall) tile
-// the drawn cavity exactly: its area or volume and the gate are the drawing's. Its no-slip
+// the drawn cavity exactly: its area or volume and the gate are the drawing's. Their no-slip
 // depth is measured from the drawn wall.
+constexpr double wall_offset = 0.5;  // of dp
+
+// A wall particle at x with inward normal n, depth behind the drawn wall.
 template <int D>
-void add_wall_behind_the_drawing(Particles<D>& p, const Case& c, const Vec<D, double>& x, const Vec<D, double>& n,
-                                 double depth, real mass) {
-    const Vec<D, double> shifted = x - n * (0.5 * c.spacing);
+void add_wall(Particles<D>& p, const Case& c, const Vec<D, double>& x, const Vec<D, double>& n, double depth, real mass) {
     Vec<D> xs, ns;
-    for (int a = 0; a < D; ++a) { xs[a] = real(shifted[a]); ns[a] = real(n[a]); }
-    add_wall_particle<D>(p, xs, mass, real(c.density), ns, real(depth + 0.5 * c.spacing));
+    for (int a = 0; a < D; ++a) { xs[a] = real(x[a]); ns[a] = real(n[a]); }
+    add_wall_particle<D>(p, xs, mass, real(c.density), ns, real(depth));
 }
 
-// The die's walls, with a feeding duct of duct_length behind the gate (0: none).
+// The die's walls, with a feeding duct of duct_length behind the gate (0: none). The outline
+// walls of a drawing are placed on it and moved out along their normal; the surface walls of a
+// mesh are placed at their depth, so that their spacing and the filling of their gaps hold
+// where the particles end up (round a convex edge the layers spread apart).
 template <int D>
 void add_die_walls(Particles<D>& p, const Case& c, const Die<D>& die, const std::optional<Gate<D>>& gate, double duct_length) {
     const real mass = real(c.density * std::pow(c.spacing, D));
     const int rows = wall_layer_count(c);
     const std::size_t first = p.wall.size();
+    const double offset = wall_offset * c.spacing;
     if constexpr (D == 2) {
         for (const WallParticle2& w : place_outline_walls(die, c.spacing, rows, duct_length))
-            add_wall_behind_the_drawing<2>(p, c, w.position, w.normal, w.depth, mass);
+            add_wall<2>(p, c, w.position - w.normal * offset, w.normal, w.depth + offset, mass);
     } else {
         SurfaceWallOptions o;
         o.spacing = c.spacing;
         o.rows = rows;
         if (gate) o.inlet = gate->patch;
         o.duct_length = duct_length;
+        o.offset = offset;
         const WallPoints w = surface_wall_points(die, o);
         p.wall.reserve(first + w.size());
-        for (std::size_t i = 0; i < w.size(); ++i) add_wall_behind_the_drawing<3>(p, c, w.position[i], w.normal[i], w.depth[i], mass);
+        for (std::size_t i = 0; i < w.size(); ++i) add_wall<3>(p, c, w.position[i], w.normal[i], w.depth[i], mass);
         equalise_wall_masses<3>(p.wall, first, p.wall.size(), c.spacing, c.density, CubicSplineKernel<3>(real(c.h())), rows);
     }
 }
