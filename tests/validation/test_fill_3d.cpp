@@ -74,12 +74,17 @@ void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, do
     EXPECT_EQ(leaked, 0u);
 }
 
+// At 1.5 mm (6.7 particles across the block) the fitted rate is +8.5 % and every judged sample
+// within 5 %. At 2 mm, five across, the free-surface cells made it +22.6 % with the lattice
+// walls (the grid 14 % ahead of the injected volume from 72 % on) and +12.7 % with the old,
+// three times denser walls; the finer run shows that this is the grid's resolution, not
+// melt that is not there (the fluid's mean density stays within 1 % of rho0 in both).
 TEST(Fill3D, DieBuiltInTheTestFillsAtTheInletFlowRate) {
     const fs::path die = test::boss_die_step();
     const Case c = read_case_text(R"(
 name: boss_die
 dimension: 3
-particles: {spacing: 0.002}
+particles: {spacing: 0.0015}
 fluid: {density: 2380, viscosity: 1.3e-3, max_velocity: 6}
 gravity: [0, 0, -9.81]
 time: {end: 0.05, output_interval: 0.005}
