@@ -18,6 +18,7 @@
 #include "sphcast/case/reader.hpp"
 #include "sphcast/output/memory.hpp"
 #include "sphcast/setup/box_setup.hpp"
+#include "sphcast/setup/memory_check.hpp"
 #include "sphcast/setup/solver_config.hpp"
 #include "sphcast/solver/simulation.hpp"
 
@@ -51,6 +52,10 @@ void run_steps(benchmark::State& state, const Case& c, int threads) {
     // Wall time of the steps over the time they simulated: how long a simulated second takes.
     state.counters["seconds_per_simulated_second"] = wall / (sim.time() - t0);
     state.counters["bytes_per_particle"] = double(sim.bytes()) / n;
+    // What `sphcast check` estimates (fields, neighbour search, per-step scratch) against the peak.
+    const ParticleBytes per = bytes_per_particle(sim.particles());
+    const auto& p = sim.particles();
+    state.counters["estimated_bytes_per_particle"] = (double(p.fluid.size() + p.inlet.size()) * per.fluid + double(p.wall.size()) * per.wall) / n;
     if (peak_resets) state.counters["peak_bytes_per_particle"] = (double(peak_resident_bytes()) - before) / n;
     state.counters["threads"] = threads;
 }

@@ -19,6 +19,7 @@
 #include "sphcast/run/runner.hpp"
 #include "sphcast/run/stop_signal.hpp"
 #include "sphcast/setup/case_setup.hpp"
+#include "sphcast/setup/memory_check.hpp"
 
 namespace {
 
@@ -99,7 +100,6 @@ Args parse(int argc, char** argv) {
 template <int D>
 void print_check(const sphcast::Case& c) {
     auto s = sphcast::build_case_setup<D>(c);
-    const double n = double(std::max<std::size_t>(1, s.particles.size()));
     const double h = c.h(), g = c.gravity_magnitude();
     const double dt_c = c.cfl_factor * h / c.c0();
     const double dt_f = g > 0 ? c.force_factor * std::sqrt(h / g) : INFINITY;
@@ -124,8 +124,14 @@ void print_check(const sphcast::Case& c) {
     std::printf("c0 = %g m/s, B = %g Pa\n", c.c0(), c.tait_b());
     std::printf("estimated dt = %g s (Courant %g, force %g, viscous %g); about %.0f steps to t_end\n",
                 std::min({dt_c, dt_f, dt_v}), dt_c, dt_f, dt_v, (c.end_time - c.start_time) / std::min({dt_c, dt_f, dt_v}));
-    std::printf("memory: %.0f bytes per particle, %.1f MiB for the particles\n", double(s.particles.bytes()) / n,
-                double(s.particles.bytes()) / 1048576.0);
+    // The run's estimate: each group's declared fields plus the neighbour search and the
+    // per-step scratch, with the cavity full of melt where the case fills one.
+    const sphcast::ParticleBytes per = sphcast::bytes_per_particle(s.particles);
+    const double full = s.cavity ? std::max(double(s.particles.fluid.size()), s.cavity->measure / std::pow(c.spacing, D)) : double(s.particles.fluid.size());
+    const double fluid = full + double(s.particles.inlet.size()), wall = double(s.particles.wall.size());
+    const double bytes = fluid * per.fluid + wall * per.wall;
+    std::printf("memory: about %.1f MiB for %.0f particles%s (%.0f bytes per fluid particle, %.0f per wall particle)\n",
+                bytes / 1048576.0, fluid + wall, s.cavity ? " with the cavity full" : "", per.fluid, per.wall);
 }
 
 int run_study(const Args& a, const sphcast::Case& c) {

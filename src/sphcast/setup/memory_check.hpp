@@ -24,9 +24,10 @@ ParticleBytes bytes_per_particle(const Particles<D>& declared) {
         for (const FieldSpec& f : g.fields()) b += double(f.components) * (f.type == FieldType::u8 ? 1 : 4);
         return b;
     };
-    // Fluid: the sort's order, cell index and one column copy (12 B), the MLS buffer (4 B)
-    // and the cell starts (about 1 B). Walls: the no-slip flags and the cell starts.
-    return {fields(declared.fluid) + 17, fields(declared.wall) + 2};
+    // Both: the cell sort's order, cell index and one column's copy (12 B; the walls are
+    // sorted once, but while the fluid is already there) and the cell starts (about 1 B).
+    // Fluid: the MLS buffer (4 B).
+    return {fields(declared.fluid) + 17, fields(declared.wall) + 13};
 }
 
 struct ParticleEstimate {
