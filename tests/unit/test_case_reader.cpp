@@ -125,6 +125,24 @@ TEST(CaseReader, MinimalCaseTakesEveryDefault) {
     EXPECT_EQ(c.validation.data, "");
 }
 
+// numerics.scheme: modern changes the defaults of the keys it names, whatever the order of
+// the keys; a key the case gives keeps its value, and `paper` leaves every default alone.
+TEST(CaseReader, ModernSchemePresetsItsDefaultsAndTheCaseOverridesThem) {
+    const Case paper = read_case_text(minimal, "min.yaml", {"numerics.scheme=paper"});
+    EXPECT_EQ(paper.density_diffusion, "none");
+    EXPECT_EQ(paper.av_alpha, 0.1);
+    EXPECT_TRUE(paper.mls);
+    const Case modern = read_case_text(minimal, "min.yaml", {"numerics.scheme=modern"});
+    EXPECT_EQ(modern.density_diffusion, "fourtakas");
+    EXPECT_EQ(modern.density_diffusion_delta, 0.1);
+    EXPECT_EQ(modern.av_alpha, 0.02);
+    EXPECT_FALSE(modern.mls);
+    EXPECT_EQ(modern.kernel, paper.kernel);
+    const Case given = read_case_text(minimal + "numerics: {artificial_viscosity: {alpha: 0.2}, scheme: modern}\n", "min.yaml");
+    EXPECT_EQ(given.av_alpha, 0.2);
+    EXPECT_EQ(given.density_diffusion, "fourtakas");
+}
+
 TEST(CaseReader, ReadsEveryKeyOfAFile) {
     const std::string path = cases_dir + "full_3d.yaml";
     const Case c = read_case(path);

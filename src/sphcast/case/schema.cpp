@@ -66,7 +66,7 @@ std::vector<CaseKey> make_table() {
         // Resolved before every other key: its choice picks the other keys' defaults.
         {.path = "numerics.scheme", .type = choice, .default_yaml = "paper", .choices = {"paper", "modern"},
          .doc = "Preset of the numerics' defaults: the paper's scheme (He et al. 2011), or the modern one "
-                "(density diffusion, Wendland kernel, little artificial viscosity; docs/case-format.md). "
+                "(Fourtakas density diffusion, artificial viscosity alpha = 0.02, no MLS; the kernel and flux as given). "
                 "Keys given in the case override it.",
          .field = SPHCAST_FIELD(c.scheme)},
         {.path = "numerics.kernel", .type = choice, .default_yaml = "cubic_spline",
@@ -78,7 +78,7 @@ std::vector<CaseKey> make_table() {
                 "Riemann solver of Zhang, Hu & Adams (2017), which replaces Eq. 6's pressure part, the artificial "
                 "viscosity and the density diffusion between fluid particles.",
          .field = SPHCAST_FIELD(c.flux)},
-        {.path = "numerics.density_diffusion.type", .type = choice, .default_yaml = "none",
+        {.path = "numerics.density_diffusion.type", .type = choice, .default_yaml = "none", .modern_default = "fourtakas",
          .choices = {"none", "molteni", "fourtakas"},
          .doc = "Density diffusion in the continuity equation: Molteni & Colagrossi (2009), or with "
                 "the hydrostatic correction of Fourtakas et al. (2019).",
@@ -89,7 +89,7 @@ std::vector<CaseKey> make_table() {
         {.path = "numerics.artificial_viscosity.enabled", .type = boolean, .default_yaml = "true",
          .doc = "Add Monaghan artificial viscosity.",
          .field = SPHCAST_FIELD(c.artificial_viscosity)},
-        {.path = "numerics.artificial_viscosity.alpha", .type = number, .default_yaml = "0.1",
+        {.path = "numerics.artificial_viscosity.alpha", .type = number, .default_yaml = "0.1", .modern_default = "0.02",
          .min = at_least(0), .doc = "Linear coefficient alpha_Pi.",
          .field = SPHCAST_FIELD(c.av_alpha)},
         {.path = "numerics.artificial_viscosity.beta", .type = number, .default_yaml = "0",
@@ -98,7 +98,7 @@ std::vector<CaseKey> make_table() {
         {.path = "numerics.xsph.epsilon", .type = number, .default_yaml = "0.3",
          .min = at_least(0), .max = at_most(1), .doc = "XSPH velocity smoothing; 0 disables.",
          .field = SPHCAST_FIELD(c.xsph_epsilon)},
-        {.path = "numerics.mls.enabled", .type = boolean, .default_yaml = "true",
+        {.path = "numerics.mls.enabled", .type = boolean, .default_yaml = "true", .modern_default = "false",
          .doc = "Re-initialise density with the MLS filter.", .field = SPHCAST_FIELD(c.mls)},
         {.path = "numerics.mls.interval", .type = integer, .default_yaml = "30",
          .min = at_least(1), .doc = "Steps between MLS re-initialisations.",
