@@ -18,6 +18,10 @@ time:
 numerics:
   artificial_viscosity:
     alpha: 0.2
+  time_step:
+    cfl_factor: 0.3          # with 0.4 the collapse of the last pockets at 96 % full (36.6 ms, by
+                             # the right-hand gate's mouth) took the density past the run guard's
+                             # 50 %; with 0.3 the worst step is 22 % and the run fills to 98.4 %
 geometry:
   file: geometry/die_model2.stl   # mm; die_model2.step gives the same cavity within 0.5 %
 inlet:

@@ -23,10 +23,7 @@
 #include "sphcast/output/voids_csv.hpp"
 #include "sphcast/physics/flow_fields.hpp"
 #include "sphcast/solver/add_particles.hpp"
-
-#ifndef SPHCAST_SOURCE_DIR
-#error "SPHCAST_SOURCE_DIR must name the source tree (the project's CMake defines it for tests)"
-#endif
+#include "../support/vtk_reader.hpp"
 
 namespace sphcast {
 namespace {
@@ -423,16 +420,7 @@ std::vector<double> rest_as_numbers(std::istringstream& in) {
     return v;
 }
 
-std::string command_output(const std::string& command) {
-    std::FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) ADD_FAILURE() << "cannot run " << command;
-    if (!pipe) return {};
-    std::string out;
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-    EXPECT_EQ(::pclose(pipe), 0) << command << "\n" << out;
-    return out;
-}
+using test::command_output;
 
 VtiView read_with_vtk(const fs::path& file) {
     VtiView view;

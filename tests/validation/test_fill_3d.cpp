@@ -117,9 +117,9 @@ TEST(Fill3D, PaperDieModel1FillsAtTheInletFlowRate) {
 // for the 20-30 m/s gate jets, with free-slip walls: with the wall set 3 times a lattice's
 // (26 401, 17 walls per fluid particle) the no-slip passes made the run 5 times longer, and
 // at 9 m/s the wall shear barely mattered: the two runs' fill fractions differed by at most
-// 0.010 at every 5 ms output up to 40 ms (0.907 against 0.897). The grid runs 9 % behind the
-// injected volume while the melt climbs the sprue and crosses the runner (0.41 at 0.45) and
-// 6 % behind in the cup.
+// 0.010 at every 5 ms output up to 40 ms (0.907 against 0.897). With the case's Courant factor
+// of 0.3 the grid runs 8 % behind the injected volume while the melt climbs the sprue and
+// crosses the runner (0.416 at 0.450) and 7 % behind in the cup (fitted rate -8.7 %).
 TEST(Fill3D, PaperDieModel2FillsAtTheInletFlowRate) {
     expect_fills_at_the_inlet_flow_rate(paper_die("die_model2_3d", 0.003, {"walls.slip=free-slip"}), 0.9, 0.5, 0.10);
 }
