@@ -33,16 +33,36 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_library(GMSH_LIB gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
-file(GLOB_RECURSE SPHCAST_SOURCES CONFIGURE_DEPENDS src/sphcast/*.cpp)
-add_library(sphcast_lib STATIC ${SPHCAST_SOURCES})
-set_target_properties(sphcast_lib PROPERTIES OUTPUT_NAME sphcast)
-target_include_directories(sphcast_lib PUBLIC src)
-target_compile_definitions(sphcast_lib PUBLIC SPHCAST_VERSION="${PROJECT_VERSION}")
+# The layers, each its own library (docs/architecture.md). The solver core needs nothing but
+# the standard library and OpenMP; CAD, DXF, YAML and cairo sit in the layers above it.
+function(sphcast_layer name)
+  cmake_parse_arguments(L "" "" "DIRS;LINKS" ${ARGN})
+  set(sources)
+  foreach(dir ${L_DIRS})
+    file(GLOB dir_sources CONFIGURE_DEPENDS src/sphcast/${dir}/*.cpp)
+    list(APPEND sources ${dir_sources})
+  endforeach()
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC src)
+  target_link_libraries(${name} PUBLIC ${L_LINKS})
+endfunction()
+
+sphcast_layer(sphcast_core DIRS core neighbours exec physics integrate inlet solver LINKS OpenMP::OpenMP_CXX)
+sphcast_layer(sphcast_analysis DIRS analysis LINKS sphcast_core)
+sphcast_layer(sphcast_output DIRS output LINKS sphcast_analysis)
+sphcast_layer(sphcast_pictures DIRS pictures LINKS sphcast_output PkgConfig::CAIRO)
+sphcast_layer(sphcast_case DIRS case LINKS sphcast_core yaml-cpp)
 find_library(DXFLIB dxflib REQUIRED)
 find_path(DXFLIB_INCLUDE dl_dxf.h PATH_SUFFIXES dxflib REQUIRED)
-target_include_directories(sphcast_lib SYSTEM PRIVATE ${DXFLIB_INCLUDE})
-target_include_directories(sphcast_lib SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
-target_link_libraries(sphcast_lib PUBLIC OpenMP::OpenMP_CXX yaml-cpp PkgConfig::CAIRO ${DXFLIB} ${GMSH_LIB})
+sphcast_layer(sphcast_geometry DIRS geometry LINKS sphcast_core ${DXFLIB} ${GMSH_LIB})
+target_include_directories(sphcast_geometry SYSTEM PRIVATE ${DXFLIB_INCLUDE})
+target_include_directories(sphcast_geometry SYSTEM PUBLIC ${GMSH_INCLUDE_DIR})
+sphcast_layer(sphcast_setup DIRS setup LINKS sphcast_case sphcast_geometry)
+sphcast_layer(sphcast_run DIRS run LINKS sphcast_setup sphcast_pictures)
+target_compile_definitions(sphcast_run PUBLIC SPHCAST_VERSION="${PROJECT_VERSION}")
+# Everything, for the CLI and the tests.
+add_library(sphcast_lib INTERFACE)
+target_link_libraries(sphcast_lib INTERFACE sphcast_run)
 
 add_executable(sphcast apps/sphcast/main.cpp)
 target_link_libraries(sphcast PRIVATE sphcast_lib)
@@ -73,6 +93,16 @@ else()
   set(SPHCAST_DISCOVERY_MODE POST_BUILD)
 endif()
 gtest_discover_tests(sphcast_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${SPHCAST_DISCOVERY_MODE} PROPERTIES TIMEOUT 900)
+
+# Each layer includes only the layers below it (docs/architecture.md).
+add_test(NAME Layering.IncludesFollowTheLayers COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/tools/check_layers.py ${CMAKE_SOURCE_DIR}/src)
+
+# The solver core's own tests link the core library only: it builds and runs without CAD,
+# DXF, YAML or cairo.
+file(GLOB SPHCAST_CORE_TESTS CONFIGURE_DEPENDS tests/core/*.cpp)
+add_executable(sphcast_core_tests ${SPHCAST_CORE_TESTS})
+target_link_libraries(sphcast_core_tests PRIVATE sphcast_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(sphcast_core_tests DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${SPHCAST_DISCOVERY_MODE} PROPERTIES TIMEOUT 900)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

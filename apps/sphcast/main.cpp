@@ -1,12 +1,14 @@
 // sphcast command line: arguments -> library calls -> exit code (0 ok, 1 run failed, 2 bad input,
 // 130 / 143 stopped by SIGINT / SIGTERM with a checkpoint to resume from).
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <malloc.h>
 #include <omp.h>
 #include <unistd.h>
 
@@ -17,6 +19,7 @@
 #include "sphcast/run/runner.hpp"
 #include "sphcast/run/stop_signal.hpp"
 #include "sphcast/setup/case_setup.hpp"
+#include "sphcast/setup/memory_check.hpp"
 
 namespace {
 
@@ -97,14 +100,13 @@ Args parse(int argc, char** argv) {
 template <int D>
 void print_check(const sphcast::Case& c) {
     auto s = sphcast::build_case_setup<D>(c);
-    const double n = double(std::max<std::size_t>(1, s.particles.size()));
     const double h = c.h(), g = c.gravity_magnitude();
     const double dt_c = c.cfl_factor * h / c.c0();
     const double dt_f = g > 0 ? c.force_factor * std::sqrt(h / g) : INFINITY;
     const double dt_v = c.viscosity > 0 ? c.viscous_factor * h * h / c.kinematic_viscosity() : INFINITY;
     std::printf("case %s (%dD): %s\n", c.name.c_str(), D, c.source_file.c_str());
     std::printf("particles: %zu (fluid %zu, wall %zu), dp = %g m, h = %g m\n", s.particles.size(),
-                s.particles.count(sphcast::Kind::fluid), s.particles.count(sphcast::Kind::wall), c.spacing, h);
+                s.particles.fluid.size(), s.particles.wall.size(), c.spacing, h);
     if (s.inlet) {
         const auto& in = *s.inlet;
         std::printf("inlet: %zu particles across a gate of %g %s, %g m/s at the start, %g kg/s of melt\n",
@@ -122,8 +124,14 @@ void print_check(const sphcast::Case& c) {
     std::printf("c0 = %g m/s, B = %g Pa\n", c.c0(), c.tait_b());
     std::printf("estimated dt = %g s (Courant %g, force %g, viscous %g); about %.0f steps to t_end\n",
                 std::min({dt_c, dt_f, dt_v}), dt_c, dt_f, dt_v, (c.end_time - c.start_time) / std::min({dt_c, dt_f, dt_v}));
-    std::printf("memory: %.0f bytes per particle, %.1f MiB for the particles\n", double(s.particles.bytes()) / n,
-                double(s.particles.bytes()) / 1048576.0);
+    // The run's estimate: each group's declared fields plus the neighbour search and the
+    // per-step scratch, with the cavity full of melt where the case fills one.
+    const sphcast::ParticleBytes per = sphcast::bytes_per_particle(s.particles);
+    const double full = s.cavity ? std::max(double(s.particles.fluid.size()), s.cavity->measure / std::pow(c.spacing, D)) : double(s.particles.fluid.size());
+    const double fluid = full + double(s.particles.inlet.size()), wall = double(s.particles.wall.size());
+    const double bytes = fluid * per.fluid + wall * per.wall;
+    std::printf("memory: about %.1f MiB for %.0f particles%s (%.0f bytes per fluid particle, %.0f per wall particle)\n",
+                bytes / 1048576.0, fluid + wall, s.cavity ? " with the cavity full" : "", per.fluid, per.wall);
 }
 
 int run_study(const Args& a, const sphcast::Case& c) {
@@ -203,6 +211,17 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // OpenMP threads that wait at the end of a loop spin before they sleep; libgomp's default
+    // spin (300 000 rounds) makes two runs sharing the cores 30-60 times slower. A short spin
+    // costs a run alone about 2 %. The runtime reads it when it loads, so set it and start
+    // again; OMP_WAIT_POLICY or GOMP_SPINCOUNT in the environment take precedence.
+    if (!std::getenv("OMP_WAIT_POLICY") && !std::getenv("GOMP_SPINCOUNT")) {
+        ::setenv("GOMP_SPINCOUNT", "2000", 0);
+        ::execv("/proc/self/exe", argv);  // returns only if it failed: go on with the default
+    }
+    // Large blocks (particle fields) always from mmap: freed, they leave the resident set, so
+    // a run's peak memory is what it holds, not what the allocator kept.
+    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string s = argv[i];

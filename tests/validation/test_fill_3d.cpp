@@ -1,16 +1,15 @@
 // 3D filling through the paper's inlet on CAD dies: a die the project does not ship, built
-// here with gmsh (a block with a round boss on top, so nothing is tuned to the two paper
-// dies), fed through a rectangular gate at 5 m/s, and coarse runs of the paper's two dies
-// (cases/die_model1_3d.yaml, die_model2_3d.yaml). For each: the injected volume follows
-// velocity x gate area exactly, the mass balance is exact, no particle leaves the cavity,
-// and the occupancy grid's fill fraction follows the injected volume until the die is
-// nearly full: each sample within 10 % once the melt has left the thin jet or runners (a
-// quarter to a half of the volume, per die), and its growth rate, fitted over the samples,
-// within a bar of u A / V.
+// with gmsh (tests/support/boss_die.hpp: a block with a round boss on top, so nothing is
+// tuned to the two paper dies), fed through a rectangular gate at 5 m/s, and coarse runs of
+// the paper's two dies (cases/die_model1_3d.yaml, die_model2_3d.yaml). For each: the
+// injected volume follows velocity x gate area exactly, the mass balance is exact, no
+// particle leaves the cavity, and the occupancy grid's fill fraction follows the injected
+// volume until the die is nearly full: each sample within 10 % once the melt has left the
+// thin jet or runners (a quarter to a half of the volume, per die), and its growth rate,
+// fitted over the samples, within a bar of u A / V.
 // At coarse spacings the occupancy cells along the free surface make the fill fraction run
 // some per cent ahead of the injected volume late in the fill.
 #include <gtest/gtest.h>
-#include <gmsh.h>
 
 #include <cmath>
 #include <cstdio>
@@ -19,32 +18,16 @@
 #include <vector>
 
 #include "sphcast/case/reader.hpp"
-#include "sphcast/geometry/gmsh_session.hpp"
-#include "sphcast/run/simulation.hpp"
 #include "sphcast/run/fill_monitor.hpp"
 #include "sphcast/setup/case_setup.hpp"
+#include "sphcast/setup/solver_config.hpp"
+#include "sphcast/solver/simulation.hpp"
+#include "../support/boss_die.hpp"
 
 namespace {
 
 using namespace sphcast;
 namespace fs = std::filesystem;
-
-// A 40 x 20 x 10 mm block with a cylinder of radius 6 mm, 8 mm high, standing on it, as STEP.
-fs::path boss_die_step() {
-    const fs::path dir = fs::temp_directory_path() / "sphcast_fill_3d";
-    fs::create_directories(dir);
-    const fs::path file = dir / "boss_die.step";
-    GmshSession session;
-    gmsh::model::add("boss_die");
-    const int block = gmsh::model::occ::addBox(0, 0, 0, 40, 20, 10);
-    const int boss = gmsh::model::occ::addCylinder(28, 10, 10, 0, 0, 8, 6);
-    std::vector<std::pair<int, int>> out;
-    std::vector<std::vector<std::pair<int, int>>> map;
-    gmsh::model::occ::fuse({{3, block}}, {{3, boss}}, out, map);
-    gmsh::model::occ::synchronize();
-    gmsh::write(file.string());
-    return file;
-}
 
 // Runs c, checks the fill fraction at six times up to `last_fraction` of the fill time
 // (each within 10 % once `judged_from` of the volume is injected) and the invariants above;
@@ -55,7 +38,7 @@ void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, do
     const Cavity<3> cavity = *s.cavity;
     const double volume = cavity.measure, flow = c.inlet.velocity * s.inlet->shape().gate_measure;
     FillMonitor<3> fill(c, cavity);
-    Simulation<3> sim(c, std::move(s.particles), s.domain, std::move(s.inlet));
+    Simulation<3> sim(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet));
     std::size_t leaked = 0;
     std::vector<double> times, fills;
     const double fill_time = volume / flow;
@@ -83,19 +66,25 @@ void expect_fills_at_the_inlet_flow_rate(const Case& c, double last_fraction, do
     EXPECT_NEAR(rate / expected_rate, 1.0, rate_bar);
     const Inlet<3>& in = *sim.inlet();
     EXPECT_NEAR((in.injected_volume() + in.travel() * in.shape().gate_measure) / (flow * sim.time()), 1.0, 1e-6);
+    const ParticleGroup& fluid = sim.particles().fluid;
+    const float* mass = fluid.scalar_data("mass");
     double inside = 0;
-    for (std::size_t i = 0; i < sim.particles().size(); ++i)
-        if (is_fluid(sim.particles().kind[i])) inside += sim.particles().mass[i];
+    for (std::size_t i = 0; i < fluid.size(); ++i) inside += mass[i];
     EXPECT_EQ(in.injected_mass(), inside);
     EXPECT_EQ(leaked, 0u);
 }
 
+// At 1.5 mm (6.7 particles across the block) the fitted rate is +8.5 % and every judged sample
+// within 5 %. At 2 mm, five across, the free-surface cells made it +22.6 % with the lattice
+// walls (the grid 14 % ahead of the injected volume from 72 % on) and +12.7 % with the old,
+// three times denser walls; the finer run shows that this is the grid's resolution, not
+// melt that is not there (the fluid's mean density stays within 1 % of rho0 in both).
 TEST(Fill3D, DieBuiltInTheTestFillsAtTheInletFlowRate) {
-    const fs::path die = boss_die_step();
+    const fs::path die = test::boss_die_step();
     const Case c = read_case_text(R"(
 name: boss_die
 dimension: 3
-particles: {spacing: 0.002}
+particles: {spacing: 0.0015}
 fluid: {density: 2380, viscosity: 1.3e-3, max_velocity: 6}
 gravity: [0, 0, -9.81]
 time: {end: 0.05, output_interval: 0.005}
@@ -118,18 +107,19 @@ Case paper_die(const std::string& name, double spacing, std::vector<std::string>
 }
 
 // Model 1 at 2.5 mm, 4 x 4 particles across its 10 mm runner: in the runner and fan gate
-// the grid counts 15 % less than was injected (0.254 at 0.300); from 45 % on it agrees
-// within 6 %.
+// the grid counts 14 % less than was injected (0.259 at 0.300); from 45 % on it agrees
+// within 8 %.
 TEST(Fill3D, PaperDieModel1FillsAtTheInletFlowRate) {
     expect_fills_at_the_inlet_flow_rate(paper_die("die_model1_3d", 0.0025), 0.9, 0.4, 0.10);
 }
 
-// Model 2 at 3 mm (26 401 wall particles, 1 567 fluid when full), its case's c0 = 300 m/s
-// for the 20-30 m/s gate jets, with free-slip walls: the no-slip passes over its 17 walls per
-// fluid particle make the run 5 times longer (8 min here). At 9 m/s the wall shear barely
-// matters: the two runs' fill fractions differ by at most 0.010 at every 5 ms output up to
-// 40 ms (0.907 against 0.897). The grid runs 11 % behind the injected volume while the
-// melt climbs the sprue and crosses the runner (0.40 at 0.45) and 6-7 % behind in the cup.
+// Model 2 at 3 mm (12 898 wall particles, 1 567 fluid when full), its case's c0 = 300 m/s
+// for the 20-30 m/s gate jets, with free-slip walls: with the wall set 3 times a lattice's
+// (26 401, 17 walls per fluid particle) the no-slip passes made the run 5 times longer, and
+// at 9 m/s the wall shear barely mattered: the two runs' fill fractions differed by at most
+// 0.010 at every 5 ms output up to 40 ms (0.907 against 0.897). With the case's Courant factor
+// of 0.3 the grid runs 8 % behind the injected volume while the melt climbs the sprue and
+// crosses the runner (0.416 at 0.450) and 7 % behind in the cup (fitted rate -8.7 %).
 TEST(Fill3D, PaperDieModel2FillsAtTheInletFlowRate) {
     expect_fills_at_the_inlet_flow_rate(paper_die("die_model2_3d", 0.003, {"walls.slip=free-slip"}), 0.9, 0.5, 0.10);
 }

@@ -1,5 +1,7 @@
 #include "sphcast/analysis/occupancy.hpp"
 
+#include "sphcast/exec/parallel_for.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -157,9 +159,7 @@ void OccupancyGrid<D>::update_full_fraction(double h) {
     if (h == full_h_) return;
     const Stencil<D> s = full_cell_stencil(layout_, h);
     full_fraction_.assign(cavity_list_.size(), 0.0);
-    const auto n = static_cast<std::ptrdiff_t>(cavity_list_.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
+    for_each_particle(cavity_list_.size(), [&](std::size_t k) {
         const auto home = layout_.coords(cavity_list_[k]);
         double sum = 0;
         for (std::size_t q = 0; q < s.offset.size(); ++q) {
@@ -168,7 +168,7 @@ void OccupancyGrid<D>::update_full_fraction(double h) {
             if (layout_.contains(c) && cavity_[layout_.flat(c)]) sum += s.weight[q];
         }
         full_fraction_[k] = sum;
-    }
+    });
     full_h_ = h;
 }
 
@@ -182,26 +182,27 @@ void OccupancyGrid<D>::sample(double time, const std::vector<Vec<D>>& positions,
     update_full_fraction(h);
     const CubicSplineKernel<D> w(static_cast<real>(h));
     const ParticleBins<D> bins(layout_, 2 * h, positions, volumes);
-    const auto n = static_cast<std::ptrdiff_t>(cavity_list_.size());
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::ptrdiff_t k = 0; k < n; ++k) {
+    for_each_particle_balanced(cavity_list_.size(), [&](std::size_t k) {
         const std::size_t c = cavity_list_[k];
         const bool full = bins.fraction_at(centre(c), w) >= metal_threshold * full_fraction_[k];
         metal_[c] = full ? 1 : 0;
         if (full && time < fill_time_[c]) fill_time_[c] = time;
-    }
+    });
     metal_count_ = 0;
     for (std::size_t c : cavity_list_) metal_count_ += metal_[c];
 }
 
 template <int D>
-void OccupancyGrid<D>::sample(double time, const ParticleSet<D>& p, double h) {
+void OccupancyGrid<D>::sample(double time, const Particles<D>& p, double h) {
     std::vector<Vec<D>> x;
     std::vector<real> volume;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!takes_part_in_density(p.kind[i])) continue;
-        x.push_back(p.position[i]);
-        volume.push_back(p.mass[i] / p.density[i]);
+    for (const ParticleGroup* g : {&p.fluid, &p.inlet}) {
+        const float* mass = g->scalar_data("mass");
+        const float* density = g->scalar_data("density");
+        for (std::size_t i = 0; i < g->size(); ++i) {
+            x.push_back(vector_at<D>(*g, "position", i));
+            volume.push_back(mass[i] / density[i]);
+        }
     }
     sample(time, x, volume, h);
 }

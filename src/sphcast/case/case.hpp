@@ -74,13 +74,22 @@ struct FillSpec {
     bool operator==(const FillSpec&) const = default;
 };
 
+// A pressure sensor: the pressure of the melt at a point, written every step (probes.csv).
+struct ProbeSpec {
+    std::string name;            // the column's name; empty: probe_<index>
+    std::array<double, 3> at{};  // where [m]
+    bool operator==(const ProbeSpec&) const = default;
+};
+
 // What the run compares itself against; its figures go to summary.json.
 struct ValidationSpec {
-    std::string type = "none";  // none | hydrostatic | dam_break | poiseuille
+    std::string type = "none";  // none | hydrostatic | dam_break | poiseuille | stagnation
     double column_width = 0;    // dam break: a
     double column_height = 0;   // dam break: 2a; hydrostatic: H
     double gap = 0;             // poiseuille: plate gap L
     std::string data;           // dam break: front CSV (T,Z)
+    std::string height_data;    // dam break: residual height CSV (tau,H); empty: not compared
+    double steady_from = 0;     // stagnation: averaging from this time on
     bool operator==(const ValidationSpec&) const = default;
 };
 
@@ -109,6 +118,11 @@ struct Case {
     std::vector<double> output_times;  // extra snapshot times
 
     // numerics
+    std::string scheme = "paper";  // the preset of the numerics' defaults: paper | modern
+    std::string kernel = "cubic_spline";         // cubic_spline | wendland_c2
+    std::string flux = "paper";                  // paper | riemann
+    std::string density_diffusion = "none";      // none | molteni | fourtakas
+    double density_diffusion_delta = 0.1;
     bool artificial_viscosity = true;
     double av_alpha = 0.1;         // alpha_Pi, Eq. 7 (the schema default)
     double av_beta = 0.0;          // beta_Pi, Eq. 7
@@ -151,6 +165,7 @@ struct Case {
     std::vector<double> sheet_times;         // four-panel sheet; empty: time.output_times
     std::array<double, 3> view_direction{0, 0, -1};  // 3D pictures
     std::array<double, 3> view_up{0, 1, 0};
+    std::vector<ProbeSpec> probes;
     int threads = 0;  // 0: OpenMP default
 
     ValidationSpec validation;

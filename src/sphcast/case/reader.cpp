@@ -245,14 +245,14 @@ void store_choices(CaseField field, const std::vector<std::size_t>& chosen, cons
 
 std::size_t item_count(CaseField list) {
     return std::visit([](auto* p) -> std::size_t {
-        if constexpr (requires { p->front().max; }) return p->size();
-        else throw std::logic_error("schema: an item_list row must address a list of boxes");
+        if constexpr (requires { p->front().max; } || requires { p->front().at; }) return p->size();
+        else throw std::logic_error("schema: an item_list row must address a list of boxes or probes");
     }, list);
 }
 
 void resize_items(CaseField list, std::size_t count) {
     std::visit([count](auto* p) {
-        if constexpr (requires { p->front().max; }) p->resize(count);
+        if constexpr (requires { p->front().max; } || requires { p->front().at; }) p->resize(count);
     }, list);
 }
 
@@ -276,8 +276,11 @@ public:
     Case read(const std::string& text, const std::vector<std::string>& overrides) {
         collect_root(parse(text));
         for (const auto& assignment : overrides) apply_override(assignment);
+        // The scheme preset first: it picks the defaults of the keys the case leaves out.
+        const CaseKey& preset = *find_case_key("numerics.scheme");
+        resolve(preset);
         for (const auto& key : case_keys())
-            if (!is_item_key(key)) resolve(key);
+            if (!is_item_key(key) && &key != &preset) resolve(key);
         check_relations();
         case_.source_file = label_;
         return case_;
@@ -391,7 +394,7 @@ private:
 
     void assign_default(const CaseKey& key, const std::string& path, const std::string& where,
                         std::size_t item) {
-        assign({key, path, YAML::Load(std::string(default_for(key, case_.dimension))), where, ""},
+        assign({key, path, YAML::Load(std::string(default_for(key, case_.dimension, case_.scheme))), where, ""},
                item);
     }
 
@@ -523,6 +526,11 @@ private:
         check_boxes("geometry.outlets", case_.outlets);
         check_inlet();
         check_geometry_file();
+        if (case_.validation.type == "stagnation" && (case_.probes.empty() || !case_.inlet.active()))
+            fail(where_given("validation.type"), "validation.type",
+                 "'stagnation' compares the first of output.probes with the inlet jet's stagnation pressure, but the case has " +
+                     std::string(case_.probes.empty() ? "no output.probes" : "no inlet"),
+                 "Add a probe at the stagnation point (output.probes: [{at: [...]}]) and an inlet, or choose another validation.type.");
     }
 
     // The drawing's format must suit the dimension: DXF outlines in 2D, CAD solids in 3D.

@@ -63,10 +63,33 @@ std::vector<CaseKey> make_table() {
          .doc = "Extra snapshot times, each within [time.start, time.end].",
          .field = SPHCAST_FIELD(c.output_times)},
 
+        // Resolved before every other key: its choice picks the other keys' defaults.
+        {.path = "numerics.scheme", .type = choice, .default_yaml = "paper", .choices = {"paper", "modern"},
+         .doc = "Preset of the numerics' defaults: the paper's scheme (He et al. 2011), or the modern one "
+                "(Fourtakas density diffusion, artificial viscosity alpha = 0.02, no MLS; the kernel and flux as given). "
+                "Keys given in the case override it.",
+         .field = SPHCAST_FIELD(c.scheme)},
+        {.path = "numerics.kernel", .type = choice, .default_yaml = "cubic_spline",
+         .choices = {"cubic_spline", "wendland_c2"},
+         .doc = "Smoothing kernel: the paper's cubic spline (Eq. 4) or Wendland C2.",
+         .field = SPHCAST_FIELD(c.kernel)},
+        {.path = "numerics.flux", .type = choice, .default_yaml = "paper", .choices = {"paper", "riemann"},
+         .doc = "Pressure and mass exchange between fluid particles: the paper's Eqs. 5-7, or the low-dissipation "
+                "Riemann solver of Zhang, Hu & Adams (2017), which replaces Eq. 6's pressure part, the artificial "
+                "viscosity and the density diffusion between fluid particles.",
+         .field = SPHCAST_FIELD(c.flux)},
+        {.path = "numerics.density_diffusion.type", .type = choice, .default_yaml = "none", .modern_default = "fourtakas",
+         .choices = {"none", "molteni", "fourtakas"},
+         .doc = "Density diffusion in the continuity equation: Molteni & Colagrossi (2009), or with "
+                "the hydrostatic correction of Fourtakas et al. (2019).",
+         .field = SPHCAST_FIELD(c.density_diffusion)},
+        {.path = "numerics.density_diffusion.delta", .type = number, .default_yaml = "0.1",
+         .min = at_least(0), .max = at_most(1), .doc = "Coefficient delta of the density diffusion.",
+         .field = SPHCAST_FIELD(c.density_diffusion_delta)},
         {.path = "numerics.artificial_viscosity.enabled", .type = boolean, .default_yaml = "true",
          .doc = "Add Monaghan artificial viscosity.",
          .field = SPHCAST_FIELD(c.artificial_viscosity)},
-        {.path = "numerics.artificial_viscosity.alpha", .type = number, .default_yaml = "0.1",
+        {.path = "numerics.artificial_viscosity.alpha", .type = number, .default_yaml = "0.1", .modern_default = "0.02",
          .min = at_least(0), .doc = "Linear coefficient alpha_Pi.",
          .field = SPHCAST_FIELD(c.av_alpha)},
         {.path = "numerics.artificial_viscosity.beta", .type = number, .default_yaml = "0",
@@ -75,7 +98,7 @@ std::vector<CaseKey> make_table() {
         {.path = "numerics.xsph.epsilon", .type = number, .default_yaml = "0.3",
          .min = at_least(0), .max = at_most(1), .doc = "XSPH velocity smoothing; 0 disables.",
          .field = SPHCAST_FIELD(c.xsph_epsilon)},
-        {.path = "numerics.mls.enabled", .type = boolean, .default_yaml = "true",
+        {.path = "numerics.mls.enabled", .type = boolean, .default_yaml = "true", .modern_default = "false",
          .doc = "Re-initialise density with the MLS filter.", .field = SPHCAST_FIELD(c.mls)},
         {.path = "numerics.mls.interval", .type = integer, .default_yaml = "30",
          .min = at_least(1), .doc = "Steps between MLS re-initialisations.",
@@ -259,12 +282,21 @@ std::vector<CaseKey> make_table() {
         {.path = "output.sheet_times", .type = number_list, .default_yaml = "[]", .unit = "s",
          .doc = "Times of the panels of snapshots.png (up to 4); empty: time.output_times.",
          .field = SPHCAST_FIELD(c.sheet_times)},
+        {.path = "output.probes", .type = item_list, .default_yaml = "[]",
+         .doc = "Pressure sensors: the melt's pressure at each point every step, Shepard-interpolated from "
+                "the fluid within a kernel support (empty where there is none), in probes.csv.",
+         .field = SPHCAST_FIELD(c.probes)},
+        {.path = "output.probes[].at", .type = vector, .required = true, .example = "[0.1, 0]", .unit = "m",
+         .doc = "Where the sensor sits.", .field = SPHCAST_FIELD(c.probes[i].at)},
+        {.path = "output.probes[].name", .type = text, .default_yaml = "\"\"",
+         .doc = "Its column in probes.csv; empty: probe_<index>.", .field = SPHCAST_FIELD(c.probes[i].name)},
         {.path = "run.threads", .type = integer, .default_yaml = "0", .min = at_least(0),
          .doc = "Worker threads; 0 uses all cores.", .field = SPHCAST_FIELD(c.threads)},
 
         {.path = "validation.type", .type = choice, .default_yaml = "none",
-         .choices = {"none", "hydrostatic", "dam_break", "poiseuille"},
-         .doc = "Reference solution to compare against.",
+         .choices = {"none", "hydrostatic", "dam_break", "poiseuille", "stagnation"},
+         .doc = "Reference solution to compare against; stagnation: the first of output.probes against the "
+                "stagnation pressure rho0 U^2 / 2 of the inlet's jet, from validation.steady_from on.",
          .field = SPHCAST_FIELD(c.validation.type)},
         {.path = "validation.column_width", .type = number, .default_yaml = "0",
          .min = at_least(0), .unit = "m", .doc = "Dam break: initial column width a.",
@@ -275,9 +307,15 @@ std::vector<CaseKey> make_table() {
         {.path = "validation.gap", .type = number, .default_yaml = "0", .min = at_least(0),
          .unit = "m", .doc = "Poiseuille: gap between the plates.",
          .field = SPHCAST_FIELD(c.validation.gap)},
+        {.path = "validation.steady_from", .type = number, .default_yaml = "0", .min = at_least(0), .unit = "s",
+         .doc = "Stagnation: the time from which the flow is steady and the probe is averaged.",
+         .field = SPHCAST_FIELD(c.validation.steady_from)},
         {.path = "validation.data", .type = path, .default_yaml = "\"\"",
          .doc = "Reference CSV, relative to the case file; must exist if given.",
          .field = SPHCAST_FIELD(c.validation.data)},
+        {.path = "validation.height_data", .type = path, .default_yaml = "\"\"",
+         .doc = "Dam break: residual column height at the back wall (CSV tau,H; Martin & Moyce), compared too.",
+         .field = SPHCAST_FIELD(c.validation.height_data)},
     };
 }
 
@@ -318,6 +356,7 @@ std::string default_text(const CaseKey& key) {
     std::string out;
     out.append("`").append(key.default_yaml).append("`");
     if (!key.default_3d.empty()) out.append(" (2D), `").append(key.default_3d).append("` (3D)");
+    if (!key.modern_default.empty()) out.append("; `").append(key.modern_default).append("` with numerics.scheme: modern");
     return out;
 }
 
@@ -354,7 +393,8 @@ std::vector<std::string_view> allowed_choices(const CaseKey& key, int dimension)
     return {key.choices.begin(), key.choices.begin() + key.choices.size() * 2 / 3};
 }
 
-std::string_view default_for(const CaseKey& key, int dimension) {
+std::string_view default_for(const CaseKey& key, int dimension, std::string_view scheme) {
+    if (scheme == "modern" && !key.modern_default.empty()) return key.modern_default;
     return dimension == 3 && !key.default_3d.empty() ? key.default_3d : key.default_yaml;
 }
 
