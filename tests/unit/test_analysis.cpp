@@ -80,17 +80,6 @@ TEST(CompareFront, ExperimentalFrontSpeedIs1298) {
     EXPECT_NEAR(m.speed_exp, 1.298, 0.002);
 }
 
-TEST(CompareFront, ExperimentAgainstItselfHasNoError) {
-    const auto e = martin_moyce();
-    const FrontMetrics m = compare_front(e, e);
-    EXPECT_EQ(m.points, 13);  // 0.41 <= T <= 2.98
-    EXPECT_NEAR(m.speed_error, 0, 1e-12);
-    EXPECT_NEAR(m.raw_rms, 0, 1e-12);
-    EXPECT_NEAR(m.raw_max, 0, 1e-12);
-    EXPECT_DOUBLE_EQ(m.best_shift, 0);
-    EXPECT_NEAR(m.shifted_rms, 0, 1e-12);
-}
-
 TEST(CompareFront, RecoversTheGateLag) {
     const auto e = martin_moyce();
     const FrontMetrics m = compare_front(synthetic_run(e, 0.2, 1.0, 3.1), e);

@@ -9,10 +9,12 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "sphcast/analysis/dam_break.hpp"
 #include "sphcast/case/reader.hpp"
 #include "sphcast/setup/box_setup.hpp"
 #include "sphcast/setup/solver_config.hpp"
@@ -157,6 +159,17 @@ TEST(SimulationDamBreak, MassConservedAndFluidStaysInTank3D) {
     const CaseRun<3> r = run_case<3>(dam_3d, 200, 1, inside_tank<3>(tank, 2, 0.01, max_x));
     expect_mass_conserved(r);
     EXPECT_GT(r.initial.fluid.size(), 90u);
+    // The front against Martin & Moyce's Z(T) (a = 0.04 m, n^2 = 2, as the case): four
+    // particles across the column, so the raw-RMS bar of the validation runs, 15 %.
+    const double a = 0.04, T = r.time * std::sqrt(2 * 9.81 / a);
+    const std::vector<FrontSample> e = read_front_csv(std::string(SPHCAST_SOURCE_DIR) + "/cases/data/martin_moyce_n2_front.csv");
+    double z_exp = 0;
+    for (std::size_t i = 1; i < e.size(); ++i)
+        if (e[i - 1].T <= T && T <= e[i].T) z_exp = e[i - 1].Z + (e[i].Z - e[i - 1].Z) * (T - e[i - 1].T) / (e[i].T - e[i - 1].T);
+    const double z = dam_break_front<3>(r.final.fluid, 0.01, 0.0) / a;
+    std::printf("3D dam break at T = %.2f: front Z = %.3f against %.3f measured (%+.1f %%)\n", T, z, z_exp, 100 * (z / z_exp - 1));
+    EXPECT_NEAR(z / z_exp, 1.0, 0.15);
+    EXPECT_LE(max_x, z * a);  // no fluid ahead of the front the analysis finds
 }
 
 // Each particle's sums run over its own neighbours in a fixed order and the reductions are
