@@ -8,7 +8,7 @@ DEMO_OUT ?= out/demo
 SANITIZE_BUILD ?= build-sanitize
 # The unit tests only: the validation runs take minutes even unsanitized, and a timing
 # bound means nothing under the sanitizers.
-SANITIZE_FILTER ?= -Validation*:SChannel*:InletChannel*:Fill3D*:Soak*:ProgressCli*
+SANITIZE_FILTER ?= -Validation*:HydrostaticWalls*:PressureProbes*:SChannel*:InletChannel*:Fill3D*:Soak*:ProgressCli*
 FUZZ_SECONDS ?= 60
 
 .PHONY: deps build demo test sanitize fuzz bench bench-peer clean

@@ -3,7 +3,8 @@
 // above the program before the set-up (the set-up's transients included), on 1 and 2 threads.
 //   dam_break_2d, dam_break_3d: the cases in cases/ at several resolutions, at the default
 //     smoothing length and at h = 1.73 dp (about 170 neighbours in 3D);
-//   peer_case: DualSPHysics' own dam break (bench/peer/ds_dambreak_3d.yaml, 170 k particles);
+//   peer_case: DualSPHysics' own dam break (bench/peer/ds_dambreak_3d.yaml, 170 k particles),
+//     with the paper's scheme and with numerics.scheme: modern;
 //   periodic_box: a fully periodic box of melt from 10 k to 10 M particles, all of them fluid,
 //     so the cost per particle-step shows whether a step is O(N).
 #include <benchmark/benchmark.h>
@@ -98,10 +99,14 @@ void register_all() {
                                                                             "particles.smoothing_ratio=" + std::to_string(ratio)}), threads);
                 })->Unit(benchmark::kMillisecond)->Iterations(n >= 80 ? 3 : (n >= 40 ? 5 : 10));
             }
-            const std::string peer = "peer_case/h_over_dp=" + ratio_text(ratio) + "/threads=" + std::to_string(threads);
-            benchmark::RegisterBenchmark(peer.c_str(), [=](benchmark::State& st) {
-                run_steps<3>(st, case_file("bench/peer/ds_dambreak_3d.yaml", {"particles.smoothing_ratio=" + std::to_string(ratio)}), threads);
-            })->Unit(benchmark::kMillisecond)->Iterations(10);
+            // The paper's scheme and the modern preset (numerics.scheme), one step's cost each.
+            for (const std::string scheme : {"paper", "modern"}) {
+                const std::string peer = "peer_case/scheme=" + scheme + "/h_over_dp=" + ratio_text(ratio) + "/threads=" + std::to_string(threads);
+                benchmark::RegisterBenchmark(peer.c_str(), [=](benchmark::State& st) {
+                    run_steps<3>(st, case_file("bench/peer/ds_dambreak_3d.yaml", {"particles.smoothing_ratio=" + std::to_string(ratio),
+                                                                                  "numerics.scheme=" + scheme}), threads);
+                })->Unit(benchmark::kMillisecond)->Iterations(10);
+            }
         }
         // 22^3 = 10.6 k, 47^3 = 104 k, 100^3 = 1 M, 215^3 = 9.9 M particles.
         for (int n : {22, 47, 100, 215}) {
