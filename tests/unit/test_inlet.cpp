@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "sphcast/case/reader.hpp"
@@ -126,7 +127,28 @@ TEST(InletChannel, FlowRatePlugProfileRowSpacingAndMassAccounting) {
     sphcast::Setup<2> setup = build_box_setup<2>(c);
     auto inlet = place_inlet<2>(c, inlet_shape_of<2>(c), setup.particles);
     Simulation<2> sim(solver_config_of(c), std::move(setup.particles), setup.domain, std::move(inlet));
-    while (sim.time() < 0.06 - 1e-12) sim.step(0.06);
+    // The mass flow through the section x = 0.02 m, from the particles' own velocities:
+    // (1/d) sum m u over the slab |x - 0.02| < d/2, d = 4 dp, averaged over eleven samples from
+    // 0.04 s (the melt has reached the outlet) to 0.06 s: within 2 % of rho0 u W. Unlike the
+    // inlet's count below it measures what the solver carries down the channel.
+    double section_flow = 0;
+    int section_samples = 0;
+    for (int k = 0; k <= 10; ++k) {
+        const double t = k == 0 ? 0.04 : 0.04 + 0.002 * k;
+        while (sim.time() < t - 1e-12) sim.step(t);
+        if (k == 0) continue;
+        const ParticleGroup& f = sim.particles().fluid;
+        const VectorRef<2> xs = vector_field<2>(f, "position"), vs = vector_field<2>(f, "velocity");
+        const float* m = f.scalar_data("mass");
+        const double slab = 4 * 0.0005;
+        double flow = 0;
+        for (std::size_t i = 0; i < f.size(); ++i)
+            if (std::abs(xs[i][0] - 0.02) < slab / 2) flow += m[i] * vs[i][0] / slab;
+        section_flow += flow;
+        ++section_samples;
+    }
+    EXPECT_NEAR(section_flow / section_samples / (1000 * 1.0 * 0.0095), 1.0, 0.02);
+    std::printf("mass flow through x = 0.02 m: %.4f of rho0 u W\n", section_flow / section_samples / (1000 * 1.0 * 0.0095));
     const Particles<2>& p = sim.particles();
     // Flow rate against rho0 u W (per unit thickness): within 1 % (whole rows only), and exact
     // once the inlet's travel since its last row is counted.
