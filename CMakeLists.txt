@@ -21,7 +21,9 @@ add_compile_options(-Wall -Wextra)
 option(SPHCAST_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(SPHCAST_SANITIZE)
   set(SPHCAST_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_compile_options(${SPHCAST_SANITIZER_FLAGS} -O1 -g)
+  # -g1 (line tables) is what the sanitizers' reports need; full -g made each flattened
+  # gather of the scheme units take minutes to compile.
+  add_compile_options(${SPHCAST_SANITIZER_FLAGS} -O1 -g1)
   add_link_options(${SPHCAST_SANITIZER_FLAGS})
 endif()
 
