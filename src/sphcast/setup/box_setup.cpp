@@ -165,16 +165,18 @@ void add_fluid_box(Particles<D>& p, const FluidBoxSpec& box, const Case& c, real
     });
 }
 
-// Removes fluid particles that sit within 3/4 dp of a wall particle.
+// Removes fluid particles that sit within 3/4 dp of a wall particle. The walls' grid has the
+// run's cells (one kernel support): cells of 3/4 dp would cost up to 32 bytes per wall
+// particle in cell starts, the set-up's largest transient.
 template <int D>
 void drop_fluid_on_walls(Particles<D>& p, const Case& c, const Domain<D>& domain) {
-    const real reach = real(0.75 * c.spacing);
+    const real reach2 = real(0.5625 * c.spacing * c.spacing);
     CellGrid<D> walls;
-    walls.build(p.wall, reach, domain);
+    walls.build(p.wall, real(2 * c.h()), domain);
     const VectorRef<D> wx = vector_field<D>(p.wall, "position"), fx = vector_field<D>(p.fluid, "position");
     std::vector<char> drop(p.fluid.size(), 0);
     for (std::size_t i = 0; i < p.fluid.size(); ++i)
-        walls.for_each_neighbour(wx, fx[i], [&](std::size_t, const Vec<D>&, real) { drop[i] = 1; });
+        walls.for_each_neighbour(wx, fx[i], [&](std::size_t, const Vec<D>&, real r2) { drop[i] |= r2 < reach2; });
     p.fluid.erase_flagged(drop);
 }
 
