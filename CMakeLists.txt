@@ -21,9 +21,11 @@ add_compile_options(-Wall -Wextra)
 option(SPHCAST_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(SPHCAST_SANITIZE)
   set(SPHCAST_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  # -g1 (line tables) is what the sanitizers' reports need; full -g made each flattened
-  # gather of the scheme units take minutes to compile.
+  # -g1 (line tables) is what the sanitizers' reports need. The gathers are not flattened
+  # (SPHCAST_NO_FLATTEN): instrumented, each flattened scheme unit took a quarter of an hour
+  # to compile, unflattened half a minute.
   add_compile_options(${SPHCAST_SANITIZER_FLAGS} -O1 -g1)
+  add_compile_definitions(SPHCAST_NO_FLATTEN)
   add_link_options(${SPHCAST_SANITIZER_FLAGS})
 endif()
 

@@ -72,9 +72,16 @@ inline void run_staged(Sums& s, std::size_t i, const Kernel& kernel, const View&
 // The neighbour sum of particle i (at x_i) over one source group: every term's pair function
 // for each pack of neighbours within the kernel's support, adding into the sums s. The
 // neighbours are visited in a fixed order (the search's ranges, then index order).
-// Flattened: every call inside (the terms, the kernel, the pack arithmetic) is inlined.
+// Flattened: every call inside (the terms, the kernel, the pack arithmetic) is inlined. The
+// sanitizer build leaves it out (SPHCAST_NO_FLATTEN): instrumenting the flattened gathers
+// took a quarter of an hour per scheme unit.
+#ifdef SPHCAST_NO_FLATTEN
+#define SPHCAST_FLATTEN
+#else
+#define SPHCAST_FLATTEN [[gnu::flatten]]
+#endif
 template <int D, class Kernel, class Sums, class Search, class View, class... Terms>
-[[gnu::flatten]] void gather(Sums& s, std::size_t i, const Vec<D>& x_i, const Kernel& kernel,
+SPHCAST_FLATTEN void gather(Sums& s, std::size_t i, const Vec<D>& x_i, const Kernel& kernel,
                              const Source<D, Search, View>& source, const Terms&... terms) {
     constexpr unsigned reads = (Terms::reads | ... | 0u);
     constexpr int columns = View::columns(reads);
