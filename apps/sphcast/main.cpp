@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "sphcast/case/schema.hpp"
 #include "sphcast/core/error.hpp"
 #include "sphcast/run/fig5_study.hpp"
+#include "sphcast/run/processes.hpp"
 #include "sphcast/run/runner.hpp"
 #include "sphcast/run/stop_signal.hpp"
 #include "sphcast/setup/case_setup.hpp"
@@ -150,12 +152,13 @@ int run_study(const Args& a, const sphcast::Case& c) {
 // Prints how the run ended; a stopped run's exit code is 128 + the signal (0 for the test hook).
 int finish_run(const Args& a, const sphcast::RunOptions& o, const sphcast::RunReport& r) {
     if (r.stopped_early) {
+        if (!sphcast::is_root_process()) return r.stop_signal != 0 ? 128 + r.stop_signal : 0;
         std::cerr << "sphcast: stopped at t = " << r.at("end_time") << " s (step " << r.at("steps") << "); checkpoint "
                   << (o.out_dir / "checkpoint.bin").string() << " written; continue with: sphcast resume "
                   << o.out_dir.string() << "\n";
         return r.stop_signal != 0 ? 128 + r.stop_signal : 0;
     }
-    if (!a.quiet) {
+    if (!a.quiet && sphcast::is_root_process()) {  // process 0 holds a distributed run's figures
         if (isatty(STDERR_FILENO)) std::cerr << "\r\033[K";
         std::cerr << "sphcast: done in " << r.at("wall_seconds") << " s, " << r.at("steps") << " steps, "
                   << r.at("particle_steps_per_second") << " particle-steps/s; outputs in " << o.out_dir.string() << "\n";
@@ -222,6 +225,10 @@ int main(int argc, char** argv) {
     // Large blocks (particle fields) always from mmap: freed, they leave the resident set, so
     // a run's peak memory is what it holds, not what the allocator kept.
     mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+    // Under mpirun every process runs the same command; process 0 speaks for them.
+    sphcast::Processes processes(argc, argv);
+    std::ofstream quiet;
+    if (!sphcast::is_root_process()) std::cout.rdbuf(quiet.rdbuf());
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string s = argv[i];
@@ -230,13 +237,16 @@ int main(int argc, char** argv) {
         }
         return run(parse(argc, argv));
     } catch (const sphcast::InputError& e) {
-        std::cerr << "sphcast: error: " << e.what() << "\n";
+        if (sphcast::is_root_process()) std::cerr << "sphcast: error: " << e.what() << "\n";
+        sphcast::abort_processes(2);
         return 2;
     } catch (const sphcast::RunError& e) {
-        std::cerr << "sphcast: run failed: " << e.what() << "\n";
+        if (sphcast::is_root_process()) std::cerr << "sphcast: run failed: " << e.what() << "\n";
+        sphcast::abort_processes(1);
         return 1;
     } catch (const std::exception& e) {
         std::cerr << "sphcast: run failed: " << e.what() << "\n";
+        sphcast::abort_processes(1);
         return 1;
     }
 }

@@ -18,10 +18,12 @@ ALLOWED.update({
     "case": CORE | {"case"},
     "geometry": CORE | {"geometry"},
     "setup": CORE | {"case", "geometry", "setup"},
-    "run": CORE | {"analysis", "output", "pictures", "case", "geometry", "setup", "run"},
+    "distributed": CORE | {"distributed"},
+    "run": CORE | {"analysis", "output", "pictures", "case", "geometry", "setup", "distributed", "run"},
 })
 THIRD_PARTY = {  # library headers only these layers may include
     "yaml-cpp": {"case"}, "gmsh.h": {"geometry"}, "dl_": {"geometry"}, "cairo": {"pictures"},
+    "mpi.h": {"distributed", "run"}, "zoltan": {"distributed"},
 }
 
 root = pathlib.Path(sys.argv[1]) / "sphcast"

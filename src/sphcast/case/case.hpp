@@ -167,6 +167,7 @@ struct Case {
     std::array<double, 3> view_up{0, 1, 0};
     std::vector<ProbeSpec> probes;
     int threads = 0;  // 0: OpenMP default
+    double rebalance_imbalance = 0.1;  // on several processes: repartition above (1 + this) x the mean work
 
     ValidationSpec validation;
 

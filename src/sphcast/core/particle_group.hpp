@@ -7,6 +7,7 @@
 // A field is one or more float (or integer) components, each its own Column; a vector field
 // has D components, a symmetric tensor D(D+1)/2 (core/vec.hpp's order: xx, yy, zz, xy, xz, yz).
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -26,6 +27,7 @@ enum class FieldRole : std::uint8_t {
     rate,       // the time derivative of a state field, summed by the passes of a step
     property,   // set at set-up and carried along (mass, id, a wall's normal)
     derived,    // recomputed from the state each step before it is read (pressure, strain rate)
+    marker,     // travels with its particle through a sort, never saved (a decomposition's ghost flag)
 };
 
 struct FieldSpec {
@@ -41,6 +43,7 @@ struct FieldSpec {
     // State, half-step and property fields travel with their particle when the group is
     // sorted and are kept in checkpoints; rates and derived fields are rebuilt every step.
     bool kept() const { return role == FieldRole::state || role == FieldRole::half_step || role == FieldRole::property; }
+    bool moves() const { return kept() || role == FieldRole::marker; }
     bool operator==(const FieldSpec&) const = default;
 };
 
@@ -157,11 +160,11 @@ public:
         size_ = n;
     }
 
-    // Particle k becomes old particle order[k] in every kept field; rates and derived fields,
-    // rebuilt before they are read, are left as they are.
+    // Particle k becomes old particle order[k] in every kept field and marker; rates and
+    // derived fields, rebuilt before they are read, are left as they are.
     void permute(const std::vector<std::uint32_t>& order) {
         for (FieldId f = 0; f < specs_.size(); ++f)
-            if (specs_[f].kept())
+            if (specs_[f].moves())
                 for (int k = 0; k < specs_[f].components; ++k) column(f, k).permute(order.data(), scratch_);
         scratch_ = Column();
     }
@@ -186,6 +189,10 @@ public:
                        ", this sphcast declares " + joined(names) + " (a checkpoint of another version or another physics)");
             if (n > a.stream().left()) a.fail("a group of " + std::to_string(n) + " particles runs past its end");
             resize(std::size_t(n));
+            for (FieldId f = 0; f < specs_.size(); ++f)  // markers are not saved: they load as zero
+                if (specs_[f].role == FieldRole::marker)
+                    for (int k = 0; k < specs_[f].components; ++k)
+                        if (size_ > 0) std::memset(column(f, k).data(), 0, size_ * column(f, k).element_bytes());
         }
         for (FieldId f = 0; f < specs_.size(); ++f) {
             if (!specs_[f].kept()) continue;

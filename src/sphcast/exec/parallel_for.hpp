@@ -3,10 +3,19 @@
 // neighbour sums are in exec/loops.hpp. Every result is made by one thread, so results do not
 // depend on the thread count.
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <utility>
 
 namespace sphcast {
+
+// The particles a loop computes: [0, size) less the ghost copies of other processes'
+// particles in a distributed run (halo[i] != 0), whose values their owners compute and send.
+struct Targets {
+    std::size_t size = 0;
+    const std::uint8_t* halo = nullptr;
+    bool skips(std::size_t i) const { return halo && halo[i]; }
+};
 
 // f(i) for i in [0, n): cheap, even work per particle.
 template <class F>
@@ -14,6 +23,10 @@ void for_each_particle(std::size_t n, F&& f) {
     const std::ptrdiff_t count = std::ptrdiff_t(n);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < count; ++i) f(std::size_t(i));
+}
+template <class F>
+void for_each_particle(const Targets& t, F&& f) {
+    for_each_particle(t.size, [&](std::size_t i) { if (!t.skips(i)) f(i); });
 }
 
 // f(i) for i in [0, n) where the work per particle varies (neighbour sums).
@@ -23,14 +36,19 @@ void for_each_particle_balanced(std::size_t n, F&& f) {
 #pragma omp parallel for schedule(dynamic, 64)
     for (std::ptrdiff_t i = 0; i < count; ++i) f(std::size_t(i));
 }
+template <class F>
+void for_each_particle_balanced(const Targets& t, F&& f) {
+    for_each_particle_balanced(t.size, [&](std::size_t i) { if (!t.skips(i)) f(i); });
+}
 
 // The smallest f(i) over [0, n) (+infinity for none); f does a neighbour sum.
 template <class F>
-double min_over_particles(std::size_t n, F&& f) {
-    const std::ptrdiff_t count = std::ptrdiff_t(n);
+double min_over_particles(const Targets& t, F&& f) {
+    const std::ptrdiff_t count = std::ptrdiff_t(t.size);
     double low = std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(dynamic, 64) reduction(min : low)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
+        if (t.skips(std::size_t(i))) continue;
         const double v = f(std::size_t(i));
         if (v < low) low = v;
     }
@@ -39,11 +57,12 @@ double min_over_particles(std::size_t n, F&& f) {
 
 // The smallest first and second members of f(i) over [0, n) (+infinity for none).
 template <class F>
-std::pair<double, double> min_pair_over_particles(std::size_t n, F&& f) {
-    const std::ptrdiff_t count = std::ptrdiff_t(n);
+std::pair<double, double> min_pair_over_particles(const Targets& t, F&& f) {
+    const std::ptrdiff_t count = std::ptrdiff_t(t.size);
     double a = std::numeric_limits<double>::infinity(), b = a;
 #pragma omp parallel for schedule(dynamic, 64) reduction(min : a, b)
     for (std::ptrdiff_t i = 0; i < count; ++i) {
+        if (t.skips(std::size_t(i))) continue;
         const auto [x, y] = f(std::size_t(i));
         if (x < a) a = x;
         if (y < b) b = y;

@@ -1,7 +1,8 @@
 #pragma once
 // Cell linked-list neighbour search (Sec. 4.2) in its sorted form, for one particle group:
-// the group is counting-sorted by cell, so a cell's particles are contiguous and so are the
-// cells of a row along x. A query hands out, for a point, the runs of particles that may lie
+// the group is counting-sorted by cell, and by id within a cell, so a cell's particles are
+// contiguous and so are the cells of a row along x, and a particle's neighbours come in an
+// order that does not depend on the group's history or on how a decomposition split it. A query hands out, for a point, the runs of particles that may lie
 // within one support of it: at most 3 rows in 2D and 9 in 3D, each one contiguous range, cells
 // whose nearest point is beyond the support left out. The loop layer tests the distances a
 // SIMD pack at a time. Periodic axes wrap the cells and shift the pair vector.
@@ -19,6 +20,7 @@
 #include "sphcast/core/error.hpp"
 #include "sphcast/core/particle_group.hpp"
 #include "sphcast/core/vec.hpp"
+#include "sphcast/neighbours/halo.hpp"
 
 namespace sphcast {
 
@@ -38,16 +40,19 @@ struct Domain {
 template <int D>
 class CellGrid {
 public:
-    // Wraps periodic coordinates, lays cells of one support over the group's particles, sorts
-    // the group's kept fields by cell and builds the cell starts.
-    void build(ParticleGroup& g, real support, const Domain<D>& domain) {
+    // Wraps periodic coordinates, lays cells of one support over the group's particles (on the
+    // lattice of the whole decomposed group, where one is given), sorts the group's kept fields
+    // by cell and id and builds the cell starts. `order`, where given, receives the sort's
+    // permutation (new index k holds old particle order[k]; empty when nothing moved).
+    void build(ParticleGroup& g, real support, const Domain<D>& domain, const CellLattice<D>* lattice = nullptr,
+               std::vector<std::uint32_t>* order = nullptr) {
         support2_ = support * support;
         domain_ = domain;
         VectorRef<D> x = vector_field<D>(g, "position");
         const std::size_t n = g.size();
         wrap_periodic(x, n);
-        layout(x, n, support);
-        sort_by_cell(g, x, n);
+        layout(x, n, support, lattice);
+        sort_by_cell(g, x, n, order);
     }
 
     // Calls f(begin, end, shift) for each run [begin, end) of this group's particles that may
@@ -65,7 +70,7 @@ public:
         // nearest point is beyond the support holds no neighbour.
         std::array<real, D> below{}, above{};
         for (int a = 0; a < D; ++a) {
-            const real lower = origin_[a] + real(ci[a]) * cell_size_[a];
+            const real lower = origin_[a] + real(ci[a] + offset_[a]) * cell_size_[a];
             below[a] = std::max(real(0), x[a] - lower);
             above[a] = std::max(real(0), lower + cell_size_[a] - x[a]);
             below[a] *= below[a];
@@ -158,7 +163,7 @@ private:
         }
     }
 
-    void layout(const VectorRef<D>& x, std::size_t n, real support) {
+    void layout(const VectorRef<D>& x, std::size_t n, real support, const CellLattice<D>* lattice) {
         Vec<D> lo, hi;
         for (int a = 0; a < D; ++a) {
             lo[a] = std::numeric_limits<real>::max();
@@ -170,18 +175,23 @@ private:
         hi_ = hi;
         empty_ = n == 0;
         support_ = support;
+        // The lattice's box and count: this group's own, or the whole decomposed group's.
+        const Vec<D> glo = lattice ? lattice->lo : lo, ghi = lattice ? lattice->hi : hi;
+        const std::size_t count = lattice ? lattice->count : n;
         // Far-flung particles must not blow up the cell count: grow the cells instead
         // (larger cells stay correct, only slower).
-        const double max_cells = 8.0 * double(n) + 1024.0;
+        const double max_cells = 8.0 * double(count) + 1024.0;
         real size = support;
         for (int attempt = 0; attempt < 64; ++attempt) {
             double cells = 1;
-            for (int a = 0; a < D; ++a) cells *= cells_along(a, lo, hi, size);
+            for (int a = 0; a < D; ++a) cells *= cells_along(a, glo, ghi, size);
             if (cells <= max_cells) break;
             size *= real(1.25);
         }
         for (int a = 0; a < D; ++a) {
-            n_[a] = cells_along(a, lo, hi, size);
+            lattice_n_[a] = cells_along(a, glo, ghi, size);
+            offset_[a] = 0;
+            n_[a] = lattice_n_[a];
             if (domain_.periodic[a]) {
                 if (n_[a] < 3)
                     throw InputError("periodic axis " + std::to_string(a) +
@@ -189,10 +199,19 @@ private:
                 origin_[a] = real(domain_.min[a]);
                 cell_size_[a] = real(domain_.length(a) / n_[a]);
             } else {
-                origin_[a] = lo[a];
+                origin_[a] = glo[a];
                 cell_size_[a] = size;
             }
             inv_cell_[a] = 1 / cell_size_[a];
+        }
+        // This group's part of the lattice: the cells from its lowest to its highest particle.
+        if (lattice && !empty_) {
+            const std::array<int, D> first = lattice_coords(lo), last = lattice_coords(hi);
+            for (int a = 0; a < D; ++a) {
+                if (domain_.periodic[a]) continue;
+                offset_[a] = first[a];
+                n_[a] = last[a] - first[a] + 1;
+            }
         }
     }
 
@@ -201,12 +220,19 @@ private:
         return int(std::floor((hi[a] - lo[a]) / size)) + 1;
     }
 
-    std::array<int, D> cell_coords(const Vec<D>& x) const {
+    // A point's cell on the whole lattice, and on this grid's part of it (points outside
+    // clamp to the nearest cell).
+    std::array<int, D> lattice_coords(const Vec<D>& x) const {
         std::array<int, D> c{};
         for (int a = 0; a < D; ++a) {
             const real s = (x[a] - origin_[a]) * inv_cell_[a];  // NaN and far points clamp too
-            c[a] = s >= real(n_[a]) ? n_[a] - 1 : (s > 0 ? int(s) : 0);
+            c[a] = s >= real(lattice_n_[a]) ? lattice_n_[a] - 1 : (s > 0 ? int(s) : 0);
         }
+        return c;
+    }
+    std::array<int, D> cell_coords(const Vec<D>& x) const {
+        std::array<int, D> c = lattice_coords(x);
+        for (int a = 0; a < D; ++a) c[a] = std::clamp(c[a] - offset_[a], 0, n_[a] - 1);
         return c;
     }
 
@@ -222,8 +248,10 @@ private:
         return c;
     }
 
-    // Stable counting sort by cell: the new index k holds the old particle order[k].
-    void sort_by_cell(ParticleGroup& g, const VectorRef<D>& x, std::size_t n) {
+    // Counting sort by cell, then by id within each cell (a few particles, nearly in order
+    // already): the new index k holds the old particle order[k].
+    void sort_by_cell(ParticleGroup& g, const VectorRef<D>& x, std::size_t n, std::vector<std::uint32_t>* order_out) {
+        if (order_out) order_out->clear();
         std::size_t cells = 1;
         for (int a = 0; a < D; ++a) cells *= std::size_t(n_[a]);
         cell_start_.assign(cells + 1, 0);
@@ -233,8 +261,10 @@ private:
             ++cell_start_[cell[i] + 1];
         }
         for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+        const std::uint32_t* id = g.has("id") ? integer_field<std::uint32_t>(g, "id") : nullptr;
         bool sorted = true;
-        for (std::size_t i = 1; i < n && sorted; ++i) sorted = cell[i - 1] <= cell[i];
+        for (std::size_t i = 1; i < n && sorted; ++i)
+            sorted = cell[i - 1] < cell[i] || (cell[i - 1] == cell[i] && (!id || id[i - 1] < id[i]));
         if (sorted) return;  // walls after their first sort, or a group at rest
         std::vector<std::uint32_t> order(n);
         {
@@ -242,7 +272,16 @@ private:
             for (std::size_t i = 0; i < n; ++i) order[fill[cell[i]]++] = std::uint32_t(i);
         }
         cell = {};
+        if (id)
+            for (std::size_t c = 0; c < cells; ++c) {
+                std::uint32_t* b = order.data() + cell_start_[c];
+                std::uint32_t* e = order.data() + cell_start_[c + 1];
+                if (e - b > 32) { std::sort(b, e, [&](std::uint32_t p, std::uint32_t q) { return id[p] < id[q]; }); continue; }
+                for (std::uint32_t* k = b + 1; k < e; ++k)
+                    for (std::uint32_t* m = k; m > b && id[m[-1]] > id[m[0]]; --m) std::swap(m[-1], m[0]);
+            }
         g.permute(order);
+        if (order_out) *order_out = std::move(order);
     }
 
     // One row of cells along x at offsets off[1..D) from cell ci: the run of cells from ci[0] - 1
@@ -290,8 +329,10 @@ private:
     real support2_ = 0, support_ = 0;
     Vec<D> lo_{}, hi_{};  // the box of the group's particles
     bool empty_ = true;
-    std::array<int, D> n_{};
-    Vec<D> origin_{};
+    std::array<int, D> n_{};           // cells of this grid along each axis
+    std::array<int, D> lattice_n_{};   // cells of the whole lattice (the same as n_ in a serial run)
+    std::array<int, D> offset_{};      // this grid's first cell on the lattice
+    Vec<D> origin_{};                  // the lattice's lower corner
     std::array<real, D> cell_size_{};
     std::array<real, D> inv_cell_{};
     std::vector<std::uint32_t> cell_start_;  // cell starts, one past the end last

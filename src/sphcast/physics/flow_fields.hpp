@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "sphcast/core/particles.hpp"
+#include "sphcast/exec/parallel_for.hpp"
 
 namespace sphcast {
 
@@ -66,6 +67,7 @@ enum FlowRead : unsigned {
 template <int D>
 struct FlowView {
     std::size_t size = 0;
+    const std::uint8_t* halo = nullptr;  // ghost copies of other processes' particles (a distributed run)
     VectorRef<D> position, velocity;
     ScalarRef density, pressure, mass;
     TensorRef<D> strain_rate;
@@ -92,6 +94,8 @@ struct FlowView {
         if (reads & reads_sees_fluid) f(v.sees_fluid.v);
         if (reads & reads_control_row) f(v.control_row.v);
     }
+    // The particles this process computes.
+    Targets targets() const { return {size, halo}; }
     template <class F> void for_each_column(unsigned reads, F&& f) { columns_of(*this, reads, f); }
     template <class F> void for_each_column(unsigned reads, F&& f) const { columns_of(*this, reads, f); }
     static constexpr int columns(unsigned reads) {
@@ -123,6 +127,7 @@ FlowView<D> flow_view(ParticleGroup& g) {
     sca("wall_depth", v.wall_depth);
     sca("sees_fluid", v.sees_fluid);
     sca("control_row", v.control_row);
+    if (g.has("halo")) v.halo = integer_field<std::uint8_t>(g, "halo");
     return v;
 }
 

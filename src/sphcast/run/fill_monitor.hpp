@@ -23,6 +23,8 @@ public:
 
     // Samples when the fill clock is due (or when forced, e.g. at a snapshot).
     void maybe_sample(double time, const Particles<D>& p, bool force = false);
+    // Whether maybe_sample would sample at this time.
+    bool due(double time) const { return time >= next_; }
     double fill_fraction() const { return grid_.fill_fraction(); }
     // Records the voids of the latest sample under `time`.
     void record_voids(double time);

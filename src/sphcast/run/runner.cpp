@@ -18,6 +18,7 @@
 #include "sphcast/output/atomic_file.hpp"
 #include "sphcast/run/checkpoint_file.hpp"
 #include "sphcast/run/fill_monitor.hpp"
+#include "sphcast/run/processes.hpp"
 #include "sphcast/run/run_guard.hpp"
 #include "sphcast/run/run_outputs.hpp"
 #include "sphcast/run/run_summary.hpp"
@@ -93,9 +94,11 @@ public:
             probes_ = std::make_shared<PressureProbes<D>>(std::move(points), real(c_.h()));
             models.push_back(probes_);
         }
-        Simulation<D> sim(solver_config_of(c_), std::move(setup.particles), setup.domain, std::move(setup.inlet), models);
+        Simulation<D> sim(solver_config_of(c_), std::move(setup.particles), setup.domain, std::move(setup.inlet), models,
+                          make_distribution<D>(c_));
+        dist_ = sim.distribution();
         probe_ = make_validation_probe<D>(c_);
-        RunOutputs<D> outputs(c_, o_.out_dir, o_.write_files, cavity_);
+        RunOutputs<D> outputs(c_, o_.out_dir, o_.write_files && is_root_process(), cavity_);
         State state{sim, outputs, *this};
         const OutputClock clock(c_);
         const auto t0 = std::chrono::steady_clock::now();
@@ -115,35 +118,45 @@ public:
         while (sim.time() < c_.end_time * (1 - 1e-12)) {
             sim.step(next_output_);
             ++steps_here;
-            guard.check(sim);
-            particle_steps_ += double(sim.particles().size());
-            if (probe_) probe_->sample(sim.time(), sim.particles());
-            if (fill_) fill_->maybe_sample(sim.time(), sim.particles());
-            const bool full = fill_ && c_.fill.stop_fraction > 0 && fill_->fill_fraction() >= c_.fill.stop_fraction;
+            check(guard, sim);
+            particle_steps_ += all(double(sim.particles().size()));
+            if (probe_) {
+                const Simulation<D>& whole = seen(sim);
+                if (is_root_process()) probe_->sample(whole.time(), whole.particles());
+            }
+            if (fill_ && all_agree(fill_->due(sim.time()))) {
+                const Simulation<D>& whole = seen(sim);
+                if (is_root_process()) fill_->maybe_sample(whole.time(), whole.particles());
+            }
+            const bool full = all_agree(fill_ && c_.fill.stop_fraction > 0 && fill_->fill_fraction() >= c_.fill.stop_fraction);
             if (sim.time() >= next_output_ * (1 - 1e-12) || full) {
                 write_outputs(sim, outputs);
                 next_output_ = clock.next_after(sim.time());
             }
             if (full) break;
             const auto now = std::chrono::steady_clock::now();
-            if (o_.progress && std::chrono::duration<double>(now - last_note).count() >= o_.progress_seconds) {
+            if (o_.progress && is_root_process() && std::chrono::duration<double>(now - last_note).count() >= o_.progress_seconds) {
                 last_note = now;
                 o_.progress(status_line(c_, sim.time(), fill_ ? fill_->fill_fraction() : -1.0, seconds(), steps_here,
                                         sim.particles().size()));
             }
             // Checkpoints only from states the guard passed, after the step's outputs.
-            const int signal = stop_signal();
+            const int signal = dist_ ? int(dist_->max(stop_signal())) : stop_signal();
             const bool stop = signal != 0 || (o_.stop_after_steps > 0 && steps_here >= o_.stop_after_steps);
             if (o_.write_files && (checkpoints.due(sim.time()) || stop)) {
                 wall_seconds_ = wall_before_ + seconds();
-                save_checkpoint(state, sim.time());
+                save_checkpoint(sim, outputs);
             }
             if (stop) return stopped(sim, signal);
         }
         const RunClock timing{wall_before_ + seconds(), particle_steps_};
         RunReport r;
-        r.figures = run_figures<D>(c_, sim, timing, cavity_, fill_ ? &*fill_ : nullptr, probe_.get());
+        const Simulation<D>& whole = seen(sim);
+        const auto balance = dist_ ? dist_->figures(sim.particles(), timing.wall_seconds) : decltype(dist_->figures(sim.particles(), 0)){};
+        if (!is_root_process()) return r;
+        r.figures = run_figures<D>(c_, whole, timing, cavity_, fill_ ? &*fill_ : nullptr, probe_.get());
         if (c_.validation.type == "stagnation") add_stagnation_figures(r.figures);
+        for (const auto& [key, value] : balance) r.figures[key] = value;
         if (o_.write_files) {
             if (fill_) fill_->write(o_.out_dir, c_.write_png, c_.picture_width);
             write_probes();
@@ -215,18 +228,61 @@ private:
         table.write(o_.out_dir / "probes.csv");
     }
 
-    void write_outputs(const Simulation<D>& sim, RunOutputs<D>& outputs) {
-        outputs.write(sim, fill_ ? &*fill_ : nullptr);
-        write_probes();
-        if (o_.verbose) o_.verbose("snapshot at t = " + std::to_string(sim.time()) + " s");
+    // The run as one process sees it: the simulation itself, or on process 0 of a distributed
+    // run its serial picture with every process's particles (collective).
+    const Simulation<D>& seen(Simulation<D>& sim) {
+        if (!dist_) return sim;
+        Particles<D> gathered = dist_->gather(sim.particles());
+        const double outflow_mass = dist_->sum(sim.outflow_mass());
+        const double outflow_particles = dist_->sum(double(sim.outflow_particles()));
+        if (!is_root_process()) return sim;
+        if (!mirror_) mirror_.emplace(solver_config_of(c_), Particles<D>{}, Domain<D>{});
+        mirror_->mirror(sim, std::move(gathered), outflow_mass, std::size_t(outflow_particles));
+        return *mirror_;
     }
 
-    void save_checkpoint(State& state, double time) const {
+    // A figure summed over the processes, and a decision all of them share.
+    double all(double v) const { return dist_ ? dist_->sum(v) : v; }
+    bool all_agree(bool on_root) const {
+        if (!dist_) return on_root;
+        return dist_->max(is_root_process() && on_root ? 1.0 : 0.0) > 0;
+    }
+
+    // The guard on every process's particles; one that fails stops them all, with its message.
+    void check(RunGuard<D>& guard, const Simulation<D>& sim) const {
+        if (!dist_) {
+            guard.check(sim);
+            return;
+        }
+        std::string failure;
+        try {
+            guard.check(sim);
+        } catch (const RunError& e) {
+            failure = e.what();
+        }
+        if (dist_->max(failure.empty() ? 0.0 : 1.0) == 0) return;
+        throw RunError(failure.empty() ? "another process's particles failed the run's checks (its message is above)" : failure);
+    }
+
+    void write_outputs(Simulation<D>& sim, RunOutputs<D>& outputs) {
+        const Simulation<D>& whole = seen(sim);
+        if (!is_root_process()) return;
+        outputs.write(whole, fill_ ? &*fill_ : nullptr);
+        write_probes();
+        if (o_.verbose) o_.verbose("snapshot at t = " + std::to_string(whole.time()) + " s");
+    }
+
+    // One checkpoint of the whole run, written by process 0: a distributed run's is a serial
+    // one, so it resumes on any number of processes.
+    void save_checkpoint(Simulation<D>& sim, RunOutputs<D>& outputs) {
+        Simulation<D>& whole = const_cast<Simulation<D>&>(seen(sim));
+        if (!is_root_process()) return;
+        State state{whole, outputs, *this};
         BinaryWriter out;
         Saver saver(out);
         state.archive(saver);
         write_checkpoint(checkpoint_path(o_.out_dir), c_, out);
-        if (o_.verbose) o_.verbose("checkpoint at t = " + std::to_string(time) + " s: " + checkpoint_path(o_.out_dir).string());
+        if (o_.verbose) o_.verbose("checkpoint at t = " + std::to_string(whole.time()) + " s: " + checkpoint_path(o_.out_dir).string());
     }
 
     RunReport stopped(const Simulation<D>& sim, int signal) const {
@@ -245,6 +301,8 @@ private:
     std::optional<FillMonitor<D>> fill_;
     std::unique_ptr<ValidationProbe<D>> probe_;  // validation.type, if any
     std::shared_ptr<PressureProbes<D>> probes_;  // output.probes, if any
+    const Distribution<D>* dist_ = nullptr;      // on several processes
+    std::optional<Simulation<D>> mirror_;         // process 0's picture of a distributed run
     double next_output_ = 0;
     double particle_steps_ = 0;
     double wall_seconds_ = 0;  // of the run so far, at the last checkpoint

@@ -19,6 +19,7 @@ template <int D>
 struct Neighbours {
     CellGrid<D> fluid, inlet, wall;
     std::vector<char> wall_near_fluid, inlet_near_fluid;  // per cell of the wall / inlet grid
+    const Halo* halo = nullptr;                           // a distributed run's ghost exchange
 };
 
 // Smallest time-step limits of the step (Eq. 14), before the safety factors of Eq. 15, and

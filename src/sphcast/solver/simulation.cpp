@@ -20,19 +20,40 @@ Particles<D> make_particles(const SolverConfig& c, const Models<D>& models) {
 
 template <int D>
 Simulation<D>::Simulation(const SolverConfig& c, Particles<D> particles, const Domain<D>& domain, std::optional<Inlet<D>> inlet,
-                          Models<D> models)
+                          Models<D> models, std::unique_ptr<Distribution<D>> distribution)
     : c_(c), scheme_(make_scheme<D>(c)), models_(std::move(models)), domain_(domain), p_(std::move(particles)),
-      inlet_(std::move(inlet)), time_(c.start_time) {
+      inlet_(std::move(inlet)), dist_(std::move(distribution)), time_(c.start_time) {
     scheme_->declare_fields(p_);
     for (const auto& m : models_) m->declare_fields(p_);
+    if (dist_) {
+        if (domain_.any_periodic())
+            throw InputError("a distributed run has no periodic axes yet; run this case on one process");
+        dist_->declare_fields(p_);
+        dist_->start(p_, scheme_->support());
+        nb_.halo = dist_.get();
+    }
     p_.for_each_group([](ParticleGroup& g) { g.shrink_to_fit(); });
     sort_walls();
 }
 
-// The walls are at rest: sorted into cells once, and their grid kept for the whole run.
+// Sorts a group into its cells: on the lattice of the whole group in a distributed run, whose
+// halo lists then follow the particles.
+template <int D>
+void Simulation<D>::sort(CellGrid<D>& grid, ParticleGroup& g) {
+    if (!dist_) {
+        grid.build(g, scheme_->support(), domain_);
+        return;
+    }
+    const CellLattice<D> lattice = dist_->lattice(g);
+    grid.build(g, scheme_->support(), domain_, &lattice, &order_);
+    if (!order_.empty()) dist_->sorted(g, order_);
+}
+
+// The walls are at rest: sorted into cells once, and their grid kept for the whole run (in a
+// distributed run, until a rebalance moves them).
 template <int D>
 void Simulation<D>::sort_walls() {
-    nb_.wall.build(p_.wall, scheme_->support(), domain_);
+    sort(nb_.wall, p_.wall);
 }
 
 // Fluid inside an outlet box has left the die: it is taken out and its mass counted.
@@ -61,14 +82,19 @@ void Simulation<D>::remove_outflow() {
 
 template <int D>
 void Simulation<D>::step(double t_limit) {
-    const real support = scheme_->support();
-    nb_.fluid.build(p_.fluid, support, domain_);  // Sec. 4.2
-    nb_.inlet.build(p_.inlet, support, domain_);
+    if (dist_ && dist_->exchange(p_, scheme_->support())) sort_walls();
+    sort(nb_.fluid, p_.fluid);  // Sec. 4.2
+    nb_.inlet.build(p_.inlet, scheme_->support(), domain_);  // on every process alike
     const VectorRef<D> fluid_x = vector_field<D>(p_.fluid, "position");
     nb_.wall_near_fluid = nb_.wall.cells_near(fluid_x, p_.fluid.size());
     nb_.inlet_near_fluid = nb_.inlet.cells_near(fluid_x, p_.fluid.size());
 
-    const StepLimits limits = scheme_->rates(p_, nb_, steps_);
+    StepLimits limits = scheme_->rates(p_, nb_, steps_);
+    if (dist_) {
+        limits.courant = dist_->min(limits.courant);
+        limits.force = dist_->min(limits.force);
+        limits.density_deviation = dist_->max(limits.density_deviation);
+    }
     for (const auto& m : models_) m->rates(p_, nb_, time_);
     density_deviation_ = limits.density_deviation;
     max_density_deviation_ = std::max(max_density_deviation_, density_deviation_);
@@ -84,7 +110,8 @@ void Simulation<D>::step(double t_limit) {
     }
     if (t_limit > time_) dt = std::min(dt, t_limit - time_);
     p_.for_each_group([&](ParticleGroup& g) { leapfrog_advance<D>(g, dt_prev_, dt); });  // Eqs. 10-12, 21
-    if (inlet_) inlet_->advance(p_, time_, dt);  // Sec. 4.1.2
+    const std::size_t spawned = inlet_ ? inlet_->advance(p_, time_, dt) : 0;  // Sec. 4.1.2
+    if (dist_) dist_->finish_step(p_, spawned);
     remove_outflow();
     time_ += dt;
     dt_prev_ = dt;

@@ -18,6 +18,7 @@
 #include "sphcast/inlet/inlet.hpp"
 #include "sphcast/neighbours/cell_grid.hpp"
 #include "sphcast/solver/config.hpp"
+#include "sphcast/solver/distribution.hpp"
 #include "sphcast/solver/model.hpp"
 #include "sphcast/solver/scheme.hpp"
 
@@ -32,8 +33,11 @@ class Simulation {
 public:
     // models: run after the scheme's passes every step; their fields are declared on the
     // particles here, zero where the set-up did not give them.
+    // distribution: where given, this process runs its part of a decomposed run; every
+    // process passes the whole set-up and keeps its part.
     Simulation(const SolverConfig& c, Particles<D> particles, const Domain<D>& domain,
-               std::optional<Inlet<D>> inlet = std::nullopt, Models<D> models = {});
+               std::optional<Inlet<D>> inlet = std::nullopt, Models<D> models = {},
+               std::unique_ptr<Distribution<D>> distribution = nullptr);
 
     // Advances by one time step, never past t_limit (so outputs land on their times).
     void step(double t_limit);
@@ -53,6 +57,8 @@ public:
     // Fluid that left through the outlets; per unit thickness in 2D.
     double outflow_mass() const { return outflow_mass_; }
     std::size_t outflow_particles() const { return outflow_particles_; }
+    // The decomposition of a distributed run (null in a serial one).
+    const Distribution<D>* distribution() const { return dist_.get(); }
     // Bytes held by the particle fields and the neighbour search.
     std::size_t bytes() const {
         return p_.bytes() + nb_.fluid.bytes() + nb_.inlet.bytes() + nb_.wall.bytes() + nb_.wall_near_fluid.capacity() +
@@ -78,10 +84,30 @@ public:
         if constexpr (A::loading)
             if (bool(has_inlet) != inlet_.has_value()) a.fail("the saved run and this case differ in having an inlet");
         if (inlet_) a(*inlet_);
-        if constexpr (A::loading) sort_walls();
+        if constexpr (A::loading) {
+            if (dist_) dist_->start(p_, scheme_->support());  // a saved run is whole: each process takes its part
+            sort_walls();
+        }
+    }
+
+    // A serial picture of a distributed run, for its outputs on one process: this simulation
+    // takes the run's clock, density figures and inlet, the outflow summed over the processes
+    // and the particles gathered from all of them. It is not stepped.
+    void mirror(const Simulation& run, Particles<D> gathered, double outflow_mass, std::size_t outflow_particles) {
+        p_ = std::move(gathered);
+        p_.next_id = run.p_.next_id;
+        inlet_ = run.inlet_;
+        time_ = run.time_;
+        dt_prev_ = run.dt_prev_;
+        steps_ = run.steps_;
+        density_deviation_ = run.density_deviation_;
+        max_density_deviation_ = run.max_density_deviation_;
+        outflow_mass_ = outflow_mass;
+        outflow_particles_ = outflow_particles;
     }
 
 private:
+    void sort(CellGrid<D>& grid, ParticleGroup& g);
     void sort_walls();
     void remove_outflow();
 
@@ -92,6 +118,8 @@ private:
     Particles<D> p_;
     Neighbours<D> nb_;
     std::optional<Inlet<D>> inlet_;
+    std::unique_ptr<Distribution<D>> dist_;
+    std::vector<std::uint32_t> order_;  // the last sort's permutation, for the decomposition
     double outflow_mass_ = 0;
     std::size_t outflow_particles_ = 0;
     double time_ = 0;

@@ -146,14 +146,27 @@ public:
         fluid_ = flow_view<D>(p.fluid);
         inlet_ = flow_view<D>(p.inlet);
         wall_ = flow_view<D>(p.wall);
-        if (c_.mls && step > 0 && step % std::size_t(c_.mls_interval) == 0) mls_density_filter(p);  // Eqs. 16-20
+        // In a distributed run each pass computes this process's particles, and the ghost
+        // copies of the neighbours' particles then take the fields a later pass reads.
+        const Halo* halo = nb.halo;
+        if (c_.mls && step > 0 && step % std::size_t(c_.mls_interval) == 0) {
+            mls_density_filter(p);                                                        // Eqs. 16-20
+            refresh_halo(halo, p.fluid, {"density"});
+        }
         StepLimits limits;
-        limits.density_deviation = tait_pressures();                                                // Eq. 8
-        if (c_.wall_pressure) wall_pressures();
-        if (c_.no_slip) no_slip_velocities();
+        limits.density_deviation = tait_pressures();                                      // Eq. 8
+        if (c_.wall_pressure) {
+            wall_pressures();
+            refresh_halo(halo, p.wall, {"pressure", "density"});
+            refresh_halo(halo, p.inlet, {"pressure", "density"});
+        }
+        if (c_.no_slip) no_slip_velocities(p);
         std::tie(limits.courant, limits.force) = fluid_rates();                           // Eqs. 5-7, 9, 21, 14
         if (viscous()) {
+            refresh_halo(halo, p.fluid, {"strain_rate"});
             boundary_strain_rates();
+            if (c_.no_slip) refresh_halo(halo, p.wall, {"strain_rate"});
+            refresh_halo(halo, p.inlet, {"strain_rate"});
             limits.force = viscous_rates();                                               // Eqs. 6, 14
         }
         return limits;
@@ -170,7 +183,8 @@ private:
         return cells[grid.cell_of(v.position[i])] != 0;
     }
 
-    // Eq. 8 for the melt; returns its largest |rho / rho0 - 1|.
+    // Eq. 8 for the melt, ghost copies too (their density is their owner's); returns the
+    // largest |rho / rho0 - 1|.
     double tait_pressures() {
         const FlowView<D>& f = fluid_;
         return max_over_particles(f.size, [&](std::size_t i) {
@@ -182,9 +196,10 @@ private:
     // f(g, i) for every particle of the walls and then of the inlet set, in one loop.
     template <class F>
     void for_each_boundary_particle(F&& f) const {
-        for_each_particle_balanced(wall_.size + inlet_.size, [&](std::size_t k) {
-            if (k < wall_.size) f(wall_, nb_->wall_near_fluid, nb_->wall, k);
-            else f(inlet_, nb_->inlet_near_fluid, nb_->inlet, k - wall_.size);
+        const Targets walls = wall_.targets(), inlet = inlet_.targets();
+        for_each_particle_balanced(walls.size + inlet.size, [&](std::size_t k) {
+            if (k < walls.size) { if (!walls.skips(k)) f(wall_, nb_->wall_near_fluid, nb_->wall, k); }
+            else if (!inlet.skips(k - walls.size)) f(inlet_, nb_->inlet_near_fluid, nb_->inlet, k - walls.size);
         });
     }
 
@@ -205,7 +220,7 @@ private:
         });
     }
 
-    void no_slip_velocities() {
+    void no_slip_velocities(Particles<D>& p) {
         const FlowView<D>& w = wall_;
         const NoSlipFromFluid from_fluid{real(0.5) * c_.lj.r0};
         auto start = [&](std::size_t i) {
@@ -222,7 +237,7 @@ private:
             w.velocity.set(i, v);
             return weight > 0;
         };
-        for_each_particle_balanced(w.size, [&](std::size_t i) {
+        for_each_particle_balanced(w.targets(), [&](std::size_t i) {
             const bool near = near_fluid(nb_->wall_near_fluid, nb_->wall, w, i);
             if (w.wall_depth[i] <= 0 || !near) {  // on the surface, or no fluid in reach
                 w.velocity.set(i, Vec<D>{});
@@ -233,17 +248,19 @@ private:
             gather(s, i, w.position[i], kernel_, source(nb_->fluid, fluid_, false), from_fluid);
             w.sees_fluid[i] = finish(s, i);
         });
+        refresh_halo(nb_->halo, p.wall, {"velocity", "sees_fluid"});
         // Only walls that a fluid-seeing wall can reach matter (for that wall's strain rate).
         std::vector<char> seeing(w.size);
         for (std::size_t i = 0; i < w.size; ++i) seeing[i] = w.sees_fluid[i] > 0 && w.wall_depth[i] > 0;
         const std::vector<char> near_seeing = nb_->wall.dilate(nb_->wall.cells_holding(seeing));
-        for_each_particle_balanced(w.size, [&](std::size_t i) {
+        for_each_particle_balanced(w.targets(), [&](std::size_t i) {
             if (w.sees_fluid[i] > 0 || w.wall_depth[i] <= 0) return;
             if (!near_seeing[nb_->wall.cell_of(w.position[i])]) return;  // already at rest
             NoSlipSums<Pack> s = start(i);
             gather(s, i, w.position[i], kernel_, source(nb_->wall, wall_, true), NoSlipFromWalls{});
             finish(s, i);
         });
+        refresh_halo(nb_->halo, p.wall, {"velocity"});
     }
 
     // Pass 1 over the melt; returns the smallest Courant and force limits of Eq. 14 (the force
@@ -252,7 +269,7 @@ private:
         const FlowView<D>& f = fluid_;
         const bool av = c_.artificial_viscosity;
         const double alpha = av ? c_.av_alpha : 0, beta = av ? c_.av_beta : 0;
-        return min_pair_over_particles(f.size, [&](std::size_t i) {
+        return min_pair_over_particles(f.targets(), [&](std::size_t i) {
             FluidSums<Pack> s;
             const real rho = f.density[i];
             s.v_i = broadcast<Pack>(f.velocity[i]);
@@ -302,7 +319,7 @@ private:
         const FlowView<D>& f = fluid_;
         const ViscousStress term{real(c_.viscosity)};
         const real mu = real(c_.viscosity);
-        return min_over_particles(f.size, [&](std::size_t i) {
+        return min_over_particles(f.targets(), [&](std::size_t i) {
             ViscousSums<Pack> s;
             const real rho = f.density[i];
             s.mu_over_rho2_i = mu / (rho * rho);
@@ -324,12 +341,12 @@ private:
     void mls_density_filter(Particles<D>& p) {
         const FlowView<D>& f = fluid_;
         std::vector<real> filtered(f.size);
-        for_each_particle_balanced(f.size, [&](std::size_t i) {
+        for_each_particle_balanced(f.targets(), [&](std::size_t i) {
             filtered[i] = mls_density<D>(i, f.position[i], kernel_, source(nb_->fluid, fluid_, false),
                                          source(nb_->inlet, inlet_, false));
         });
         ScalarRef half = p.fluid.scalar("density_half");
-        for_each_particle(f.size, [&](std::size_t i) {
+        for_each_particle(f.targets(), [&](std::size_t i) {
             half[i] += filtered[i] - f.density[i];
             f.density[i] = filtered[i];
         });

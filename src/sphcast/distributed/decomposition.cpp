@@ -1,0 +1,609 @@
+#include "sphcast/distributed/decomposition.hpp"
+
+#include <zoltan.h>
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace sphcast {
+namespace {
+
+// The particles one process hands Zoltan to partition: places, weights, ids.
+struct Objects {
+    int dim = 0;
+    std::vector<double> x;  // dim per object
+    std::vector<float> weight;
+    std::vector<ZOLTAN_ID_TYPE> id;
+};
+
+int object_count(void* data, int* ierr) {
+    *ierr = ZOLTAN_OK;
+    return int(static_cast<Objects*>(data)->id.size());
+}
+
+void object_list(void* data, int, int, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids, int weights, float* w, int* ierr) {
+    const Objects& o = *static_cast<Objects*>(data);
+    for (std::size_t k = 0; k < o.id.size(); ++k) {
+        gids[k] = o.id[k];
+        lids[k] = ZOLTAN_ID_TYPE(k);
+        if (weights > 0) w[k] = o.weight[k];
+    }
+    *ierr = ZOLTAN_OK;
+}
+
+int geometry_dimension(void* data, int* ierr) {
+    *ierr = ZOLTAN_OK;
+    return static_cast<Objects*>(data)->dim;
+}
+
+void geometry(void* data, int, int, int n, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR lids, int dim, double* out, int* ierr) {
+    const Objects& o = *static_cast<Objects*>(data);
+    for (int k = 0; k < n; ++k)
+        for (int a = 0; a < dim; ++a) out[std::size_t(k) * dim + a] = o.x[std::size_t(lids[k]) * dim + a];
+    *ierr = ZOLTAN_OK;
+}
+
+void zoltan_check(int rc, const char* what) {
+    if (rc != ZOLTAN_OK && rc != ZOLTAN_WARN) throw std::runtime_error(std::string("Zoltan: ") + what + " failed");
+}
+
+// Adds the wall-clock time of a scope (the MPI calls) to a counter.
+struct Timed {
+    double& total;
+    double start = MPI_Wtime();
+    ~Timed() { total += MPI_Wtime() - start; }
+};
+
+// The columns a particle carries when it moves (its kept fields and markers), or those of
+// some fields.
+std::vector<Column*> kept_columns(ParticleGroup& g) {
+    std::vector<Column*> cols;
+    for (FieldId f = 0; f < g.fields().size(); ++f)
+        if (g.spec(f).moves())
+            for (int k = 0; k < g.spec(f).components; ++k) cols.push_back(&g.column(f, k));
+    return cols;
+}
+// Every column: what a gathered picture of the run shows (pressures and rates too).
+std::vector<Column*> all_columns(ParticleGroup& g) {
+    std::vector<Column*> cols;
+    for (FieldId f = 0; f < g.fields().size(); ++f)
+        for (int k = 0; k < g.spec(f).components; ++k) cols.push_back(&g.column(f, k));
+    return cols;
+}
+std::vector<Column*> named_columns(ParticleGroup& g, std::initializer_list<const char*> fields) {
+    std::vector<Column*> cols;
+    for (const char* name : fields) {
+        if (!g.has(name)) continue;
+        const FieldId f = g.id(name);
+        for (int k = 0; k < g.spec(f).components; ++k) cols.push_back(&g.column(f, k));
+    }
+    return cols;
+}
+std::size_t record_bytes(const std::vector<Column*>& cols) {
+    std::size_t b = 0;
+    for (const Column* c : cols) b += c->element_bytes();
+    return b;
+}
+
+// Column by column, the listed particles' values, appended to out.
+void pack(const std::vector<Column*>& cols, const std::vector<std::uint32_t>& idx, std::vector<std::byte>& out) {
+    for (const Column* c : cols) {
+        const std::size_t e = c->element_bytes(), at = out.size();
+        out.resize(at + e * idx.size());
+        for (std::size_t n = 0; n < idx.size(); ++n) std::memcpy(out.data() + at + n * e, c->at(idx[n]), e);
+    }
+}
+// The inverse: values of count particles, column by column, into the listed places.
+template <class Place>
+const std::byte* unpack(const std::vector<Column*>& cols, std::size_t count, Place place, const std::byte* in) {
+    for (Column* c : cols) {
+        const std::size_t e = c->element_bytes();
+        for (std::size_t n = 0; n < count; ++n) std::memcpy(c->at(place(n)), in + n * e, e);
+        in += e * count;
+    }
+    return in;
+}
+
+int mpi_count(std::size_t bytes) {
+    if (bytes > std::size_t(std::numeric_limits<int>::max()))
+        throw std::runtime_error("a message between processes passes 2 GiB; run on more processes");
+    return int(bytes);
+}
+
+std::uint8_t* halo_flags(ParticleGroup& g) { return integer_field<std::uint8_t>(g, "halo"); }
+
+}  // namespace
+
+template <int D>
+void Decomposition<D>::GroupHalo::clear() {
+    for (auto& s : send) s.clear();
+    for (auto& r : recv) r.clear();
+}
+
+template <int D>
+Decomposition<D>::Decomposition(MPI_Comm comm, DecompositionOptions options) : comm_(comm), options_(options) {
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+    static const bool initialised = [] {
+        float version = 0;
+        zoltan_check(Zoltan_Initialize(0, nullptr, &version), "initialisation");
+        return true;
+    }();
+    (void)initialised;
+    zz_ = Zoltan_Create(comm_);
+    if (!zz_) throw std::runtime_error("Zoltan: could not create a partitioner");
+    for (const auto& [key, value] : {std::pair{"DEBUG_LEVEL", "0"}, {"LB_METHOD", "RCB"}, {"KEEP_CUTS", "1"}, {"RETURN_LISTS", "NONE"},
+                                     {"OBJ_WEIGHT_DIM", "1"}, {"NUM_GID_ENTRIES", "1"}, {"NUM_LID_ENTRIES", "1"},
+                                     {"IMBALANCE_TOL", "1.02"}})
+        Zoltan_Set_Param(zz_, key, value);
+    for (GroupHalo* h : {&fluid_halo_, &wall_halo_}) {
+        h->send.resize(static_cast<std::size_t>(size_));
+        h->recv.resize(static_cast<std::size_t>(size_));
+    }
+}
+
+template <int D>
+Decomposition<D>::~Decomposition() {
+    Zoltan_Destroy(&zz_);
+}
+
+template <int D>
+void Decomposition<D>::declare_fields(Particles<D>& p) const {
+    // A marker: it travels with the sort and is neither saved nor written (a checkpoint of a
+    // distributed run is a serial one).
+    for (ParticleGroup* g : {&p.fluid, &p.wall}) g->declare({"halo", FieldType::u8, 1, FieldRole::marker, false, ""});
+}
+
+template <int D>
+int Decomposition<D>::owner(const Vec<D>& x) const {
+    double c[3] = {0, 0, 0};
+    for (int a = 0; a < D; ++a) c[a] = x[a];
+    int proc = 0;
+    zoltan_check(Zoltan_LB_Point_Assign(zz_, c, &proc), "point assignment");
+    return proc;
+}
+
+template <int D>
+double Decomposition<D>::reduce(double v, MPI_Op op) const {
+    Timed t{comm_seconds_};
+    double out = v;
+    MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, op, comm_);
+    return out;
+}
+
+// The melt and the walls this process owns, weighted.
+template <int D>
+double Decomposition<D>::work(const Particles<D>& p) const {
+    auto owned = [](const ParticleGroup& g) {
+        const std::uint8_t* halo = integer_field<std::uint8_t>(g, "halo");
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < g.size(); ++i) n += !halo[i];
+        return double(n);
+    };
+    return owned(p.fluid) + options_.wall_weight * owned(p.wall);
+}
+
+template <int D>
+double Decomposition<D>::work_imbalance(const Particles<D>& p) const {
+    const double w = work(p), most = max(w), mean = sum(w) / size_;
+    return mean > 0 ? most / mean - 1 : 0;
+}
+
+template <int D>
+void Decomposition<D>::partition(const Particles<D>& p, bool all_on_every_process) {
+    Objects o;
+    o.dim = D;
+    auto add = [&](const ParticleGroup& g, float weight) {
+        const VectorRef<D> x = vector_field<D>(g, "position");
+        const std::uint32_t* id = integer_field<std::uint32_t>(g, "id");
+        const std::uint8_t* halo = integer_field<std::uint8_t>(g, "halo");
+        for (std::size_t i = 0; i < g.size(); ++i) {
+            if (halo[i] || (all_on_every_process && int(i % std::size_t(size_)) != rank_)) continue;
+            for (int a = 0; a < D; ++a) o.x.push_back(x.c[a][i]);
+            o.weight.push_back(weight);
+            o.id.push_back(id[i]);
+        }
+    };
+    add(p.fluid, 1.f);
+    add(p.wall, float(options_.wall_weight));
+    Zoltan_Set_Num_Obj_Fn(zz_, object_count, &o);
+    Zoltan_Set_Obj_List_Fn(zz_, object_list, &o);
+    Zoltan_Set_Num_Geom_Fn(zz_, geometry_dimension, &o);
+    Zoltan_Set_Geom_Multi_Fn(zz_, geometry, &o);
+    int changes = 0, gid_entries = 0, lid_entries = 0, imports = 0, exports = 0;
+    ZOLTAN_ID_PTR import_gids = nullptr, import_lids = nullptr, export_gids = nullptr, export_lids = nullptr;
+    int *import_procs = nullptr, *import_parts = nullptr, *export_procs = nullptr, *export_parts = nullptr;
+    {
+        Timed t{comm_seconds_};
+        zoltan_check(Zoltan_LB_Partition(zz_, &changes, &gid_entries, &lid_entries, &imports, &import_gids, &import_lids,
+                                         &import_procs, &import_parts, &exports, &export_gids, &export_lids, &export_procs,
+                                         &export_parts),
+                     "partition");
+    }
+    Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
+    Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
+    int dims = 0;
+    double lo[3], hi[3];
+    zoltan_check(Zoltan_RCB_Box(zz_, rank_, &dims, &lo[0], &lo[1], &lo[2], &hi[0], &hi[1], &hi[2]), "box of a part");
+    box_lo_.assign(lo, lo + D);
+    box_hi_.assign(hi, hi + D);
+}
+
+template <int D>
+void Decomposition<D>::keep_owned(ParticleGroup& g) {
+    const VectorRef<D> x = vector_field<D>(g, "position");
+    std::vector<char> other(g.size(), 0);
+    for (std::size_t i = 0; i < g.size(); ++i) other[i] = owner(x[i]) != rank_;
+    g.erase_flagged(other);
+}
+
+template <int D>
+std::vector<std::pair<std::size_t, std::size_t>> Decomposition<D>::send_particles(
+    ParticleGroup& g, const std::vector<std::vector<std::uint32_t>>& to) {
+    const std::vector<Column*> cols = kept_columns(g);
+    const std::size_t rec = record_bytes(cols);
+    std::vector<int> send_n(static_cast<std::size_t>(size_)), recv_n(static_cast<std::size_t>(size_));
+    for (int q = 0; q < size_; ++q) send_n[std::size_t(q)] = mpi_count(to[std::size_t(q)].size());
+    {
+        Timed t{comm_seconds_};
+        MPI_Alltoall(send_n.data(), 1, MPI_INT, recv_n.data(), 1, MPI_INT, comm_);
+    }
+    std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(size_));
+    std::vector<std::vector<std::byte>> in(static_cast<std::size_t>(size_));
+    std::vector<MPI_Request> requests;
+    std::vector<std::pair<std::size_t, std::size_t>> ranges(static_cast<std::size_t>(size_));
+    std::size_t total = 0;
+    for (int q = 0; q < size_; ++q) {
+        ranges[std::size_t(q)] = {g.size() + total, std::size_t(recv_n[std::size_t(q)])};
+        total += std::size_t(recv_n[std::size_t(q)]);
+    }
+    {
+        Timed t{comm_seconds_};
+        for (int q = 0; q < size_; ++q) {
+            const std::size_t k = std::size_t(q);
+            if (recv_n[k] > 0) {
+                in[k].resize(std::size_t(recv_n[k]) * rec);
+                requests.emplace_back();
+                MPI_Irecv(in[k].data(), mpi_count(in[k].size()), MPI_BYTE, q, 11, comm_, &requests.back());
+            }
+        }
+        for (int q = 0; q < size_; ++q) {
+            const std::size_t k = std::size_t(q);
+            if (send_n[k] == 0) continue;
+            pack(cols, to[k], out[k]);
+            requests.emplace_back();
+            MPI_Isend(out[k].data(), mpi_count(out[k].size()), MPI_BYTE, q, 11, comm_, &requests.back());
+        }
+        MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+    }
+    g.append(total);
+    const std::vector<Column*> fresh = kept_columns(g);  // appending may have moved the columns
+    for (int q = 0; q < size_; ++q) {
+        const auto [first, count] = ranges[std::size_t(q)];
+        if (count > 0) unpack(fresh, count, [first = first](std::size_t n) { return first + n; }, in[std::size_t(q)].data());
+    }
+    return ranges;
+}
+
+template <int D>
+void Decomposition<D>::migrate(ParticleGroup& g) {
+    const VectorRef<D> x = vector_field<D>(g, "position");
+    const std::uint8_t* halo = halo_flags(g);
+    std::vector<std::vector<std::uint32_t>> to(static_cast<std::size_t>(size_));
+    const std::size_t n = g.size();
+    std::vector<char> leaving(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (halo[i]) continue;
+        const int q = owner(x[i]);
+        if (q == rank_) continue;
+        to[std::size_t(q)].push_back(std::uint32_t(i));
+        leaving[i] = 1;
+    }
+    send_particles(g, to);
+    leaving.resize(g.size(), 0);
+    g.erase_flagged(leaving);
+}
+
+template <int D>
+void Decomposition<D>::build_halo(ParticleGroup& g, GroupHalo& h, real support) {
+    h.clear();
+    const VectorRef<D> x = vector_field<D>(g, "position");
+    const std::uint8_t* halo = halo_flags(g);
+    const double reach = double(support) * 1.0001;  // a margin: rounding never loses a ghost
+    std::vector<int> procs(static_cast<std::size_t>(size_));
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        if (halo[i]) continue;
+        double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+        bool inside = true;
+        for (int a = 0; a < D; ++a) {
+            lo[a] = double(x.c[a][i]) - reach;
+            hi[a] = double(x.c[a][i]) + reach;
+            inside = inside && lo[a] > box_lo_[std::size_t(a)] && hi[a] < box_hi_[std::size_t(a)];
+        }
+        if (inside) continue;  // no other process's box within a support
+        int count = 0;
+        zoltan_check(Zoltan_LB_Box_Assign(zz_, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], procs.data(), &count), "box assignment");
+        for (int k = 0; k < count; ++k)
+            if (procs[std::size_t(k)] != rank_) h.send[std::size_t(procs[std::size_t(k)])].push_back(std::uint32_t(i));
+    }
+    const auto ranges = send_particles(g, h.send);
+    std::size_t& ghosts = &h == &wall_halo_ ? wall_ghosts_ : fluid_ghosts_;
+    ghosts = 0;
+    for (const auto& [first, count] : ranges) ghosts += count;
+    std::uint8_t* flags = halo_flags(g);
+    for (int q = 0; q < size_; ++q) {
+        const auto [first, count] = ranges[std::size_t(q)];
+        auto& r = h.recv[std::size_t(q)];
+        for (std::size_t n = 0; n < count; ++n) {
+            r.push_back(std::uint32_t(first + n));
+            flags[first + n] = 1;
+        }
+    }
+}
+
+template <int D>
+void Decomposition<D>::drop_ghosts(ParticleGroup& g, GroupHalo& h) {
+    const std::uint8_t* halo = halo_flags(g);
+    std::vector<char> ghost(halo, halo + g.size());
+    g.erase_flagged(ghost);
+    h.clear();
+}
+
+template <int D>
+void Decomposition<D>::start(Particles<D>& p, real support) {
+    // Every process holds the whole set-up: the walls' lattice is the serial one.
+    const VectorRef<D> w = vector_field<D>(p.wall, "position");
+    wall_lattice_.count = p.wall.size();
+    for (int a = 0; a < D; ++a) {
+        wall_lattice_.lo[a] = std::numeric_limits<real>::max();
+        wall_lattice_.hi[a] = -wall_lattice_.lo[a];
+        for (std::size_t i = 0; i < p.wall.size(); ++i) {
+            wall_lattice_.lo[a] = std::min(wall_lattice_.lo[a], w.c[a][i]);
+            wall_lattice_.hi[a] = std::max(wall_lattice_.hi[a], w.c[a][i]);
+        }
+    }
+    if (p.wall.empty()) wall_lattice_.lo = wall_lattice_.hi = Vec<D>{};
+    partition(p, true);
+    keep_owned(p.fluid);
+    keep_owned(p.wall);
+    build_halo(p.wall, wall_halo_, support);
+    last_imbalance_ = work_imbalance(p);
+}
+
+template <int D>
+void Decomposition<D>::rebalance(Particles<D>& p, real support) {
+    drop_ghosts(p.fluid, fluid_halo_);
+    drop_ghosts(p.wall, wall_halo_);
+    partition(p, false);
+    migrate(p.wall);
+    migrate(p.fluid);
+    build_halo(p.wall, wall_halo_, support);
+    ++rebalances_;
+    steps_since_rebalance_ = 0;
+    last_imbalance_ = work_imbalance(p);
+}
+
+template <int D>
+bool Decomposition<D>::exchange(Particles<D>& p, real support) {
+    bool walls_moved = false;
+    // A partition that cannot do better (ties on a cut) is not redone every step.
+    if (size_ > 1 && ++steps_since_rebalance_ >= 20 && work_imbalance(p) > options_.imbalance) {
+        rebalance(p, support);
+        walls_moved = true;
+    }
+    migrate(p.fluid);
+    build_halo(p.fluid, fluid_halo_, support);
+    return walls_moved;
+}
+
+template <int D>
+CellLattice<D> Decomposition<D>::lattice(const ParticleGroup& g) const {
+    if (g.name() == "wall") return wall_lattice_;
+    CellLattice<D> l;
+    const VectorRef<D> x = vector_field<D>(g, "position");
+    float lo[D], hi[D], glo[D], ghi[D];
+    for (int a = 0; a < D; ++a) {
+        lo[a] = std::numeric_limits<real>::max();
+        hi[a] = -lo[a];
+        for (std::size_t i = 0; i < g.size(); ++i) { lo[a] = std::min(lo[a], x.c[a][i]); hi[a] = std::max(hi[a], x.c[a][i]); }
+    }
+    std::size_t owned = g.size();
+    if (g.has("halo")) {
+        const std::uint8_t* halo = integer_field<std::uint8_t>(g, "halo");
+        for (std::size_t i = 0; i < g.size(); ++i) owned -= halo[i];
+    }
+    unsigned long long n = owned, total = 0;
+    {
+        Timed t{comm_seconds_};
+        MPI_Allreduce(lo, glo, D, MPI_FLOAT, MPI_MIN, comm_);
+        MPI_Allreduce(hi, ghi, D, MPI_FLOAT, MPI_MAX, comm_);
+        MPI_Allreduce(&n, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
+    }
+    l.count = std::size_t(total);
+    for (int a = 0; a < D; ++a) { l.lo[a] = total ? glo[a] : 0; l.hi[a] = total ? ghi[a] : 0; }
+    return l;
+}
+
+template <int D>
+typename Decomposition<D>::GroupHalo* Decomposition<D>::halo_of(const ParticleGroup& g) {
+    if (g.name() == "fluid") return &fluid_halo_;
+    if (g.name() == "wall") return &wall_halo_;
+    return nullptr;
+}
+template <int D>
+const typename Decomposition<D>::GroupHalo* Decomposition<D>::halo_of(const ParticleGroup& g) const {
+    return const_cast<Decomposition*>(this)->halo_of(g);
+}
+
+template <int D>
+void Decomposition<D>::sorted(const ParticleGroup& g, const std::vector<std::uint32_t>& order) {
+    GroupHalo* h = halo_of(g);
+    if (!h) return;
+    std::vector<std::uint32_t> now(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) now[order[k]] = std::uint32_t(k);
+    for (auto* lists : {&h->send, &h->recv})
+        for (auto& list : *lists)
+            for (std::uint32_t& i : list) i = now[i];
+}
+
+template <int D>
+void Decomposition<D>::finish_step(Particles<D>& p, std::size_t spawned) {
+    ParticleGroup& f = p.fluid;
+    const VectorRef<D> x = vector_field<D>(f, "position");
+    const std::uint8_t* halo = halo_flags(f);
+    const std::size_t n = f.size(), first_new = n - spawned;
+    std::vector<char> gone(n, 0);
+    for (std::size_t i = 0; i < n; ++i) gone[i] = halo[i] || (i >= first_new && owner(x[i]) != rank_);
+    f.erase_flagged(gone);
+    fluid_halo_.clear();
+}
+
+template <int D>
+void Decomposition<D>::refresh(ParticleGroup& g, std::initializer_list<const char*> fields) const {
+    if (g.name() == "inlet") {
+        refresh_inlet(g, fields);
+        return;
+    }
+    const GroupHalo* h = halo_of(g);
+    if (!h) return;
+    const std::vector<Column*> cols = named_columns(g, fields);
+    const std::size_t rec = record_bytes(cols);
+    if (rec == 0) return;
+    std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(size_)), in(static_cast<std::size_t>(size_));
+    std::vector<MPI_Request> requests;
+    Timed t{comm_seconds_};
+    for (int q = 0; q < size_; ++q) {
+        const auto& r = h->recv[std::size_t(q)];
+        if (r.empty()) continue;
+        in[std::size_t(q)].resize(r.size() * rec);
+        requests.emplace_back();
+        MPI_Irecv(in[std::size_t(q)].data(), mpi_count(in[std::size_t(q)].size()), MPI_BYTE, q, 12, comm_, &requests.back());
+    }
+    for (int q = 0; q < size_; ++q) {
+        const auto& s = h->send[std::size_t(q)];
+        if (s.empty()) continue;
+        pack(cols, s, out[std::size_t(q)]);
+        requests.emplace_back();
+        MPI_Isend(out[std::size_t(q)].data(), mpi_count(out[std::size_t(q)].size()), MPI_BYTE, q, 12, comm_, &requests.back());
+    }
+    MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+    for (int q = 0; q < size_; ++q) {
+        const auto& r = h->recv[std::size_t(q)];
+        if (!r.empty()) unpack(cols, r.size(), [&r](std::size_t n) { return std::size_t(r[n]); }, in[std::size_t(q)].data());
+    }
+}
+
+// The inlet set is on every process: the owner of each inlet particle's place sends its values
+// to all.
+template <int D>
+void Decomposition<D>::refresh_inlet(ParticleGroup& g, std::initializer_list<const char*> fields) const {
+    const std::vector<Column*> cols = named_columns(g, fields);
+    if (cols.empty() || g.empty()) return;
+    const VectorRef<D> x = vector_field<D>(g, "position");
+    std::vector<std::uint32_t> mine;
+    for (std::size_t i = 0; i < g.size(); ++i)
+        if (owner(x[i]) == rank_) mine.push_back(std::uint32_t(i));
+    std::vector<std::byte> out(mine.size() * sizeof(std::uint32_t));
+    std::memcpy(out.data(), mine.data(), out.size());
+    pack(cols, mine, out);
+    const int bytes = mpi_count(out.size());
+    std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(std::size_t(size_) + 1, 0);
+    Timed t{comm_seconds_};
+    MPI_Allgather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+    for (int q = 0; q < size_; ++q) offsets[std::size_t(q) + 1] = offsets[std::size_t(q)] + counts[std::size_t(q)];
+    std::vector<std::byte> in(std::size_t(offsets.back()));
+    MPI_Allgatherv(out.data(), bytes, MPI_BYTE, in.data(), counts.data(), offsets.data(), MPI_BYTE, comm_);
+    const std::size_t rec = sizeof(std::uint32_t) + record_bytes(cols);
+    for (int q = 0; q < size_; ++q) {
+        if (q == rank_) continue;
+        const std::byte* block = in.data() + offsets[std::size_t(q)];
+        const std::size_t count = std::size_t(counts[std::size_t(q)]) / rec;
+        std::vector<std::uint32_t> idx(count);
+        std::memcpy(idx.data(), block, count * sizeof(std::uint32_t));
+        unpack(cols, count, [&idx](std::size_t n) { return std::size_t(idx[n]); }, block + count * sizeof(std::uint32_t));
+    }
+}
+
+template <int D>
+Particles<D> Decomposition<D>::gather(const Particles<D>& p) const {
+    const int root = 0;
+    Particles<D> out = p;
+    auto group = [&](const ParticleGroup& from, ParticleGroup& to) {
+        ParticleGroup& g = const_cast<ParticleGroup&>(from);  // read only
+        const std::vector<Column*> cols = all_columns(g);
+        const std::size_t rec = record_bytes(cols);
+        const std::uint8_t* halo = halo_flags(g);
+        std::vector<std::uint32_t> owned;
+        for (std::size_t i = 0; i < g.size(); ++i)
+            if (!halo[i]) owned.push_back(std::uint32_t(i));
+        std::vector<std::byte> mine;
+        pack(cols, owned, mine);
+        const int bytes = mpi_count(mine.size());
+        std::vector<int> counts(static_cast<std::size_t>(size_));
+        std::vector<int> offsets(counts.size() + 1, 0);
+        Timed t{comm_seconds_};
+        MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm_);
+        for (std::size_t q = 0; q < counts.size(); ++q) offsets[q + 1] = offsets[q] + counts[q];
+        std::vector<std::byte> all(rank_ == root ? std::size_t(offsets.back()) : 0);
+        MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, root, comm_);
+        to.resize(0);
+        if (rank_ != root) return;
+        const std::size_t total = rec ? all.size() / rec : 0;
+        to.append(total);
+        const std::vector<Column*> into = all_columns(to);
+        std::size_t first = 0;
+        for (std::size_t q = 0; q < counts.size(); ++q) {
+            const std::size_t count = rec ? std::size_t(counts[q]) / rec : 0;
+            unpack(into, count, [first](std::size_t n) { return first + n; }, all.data() + offsets[q]);
+            first += count;
+        }
+        const std::uint32_t* id = integer_field<std::uint32_t>(to, "id");
+        std::vector<std::uint32_t> order(total);
+        for (std::size_t k = 0; k < total; ++k) order[k] = std::uint32_t(k);
+        std::sort(order.begin(), order.end(), [id](std::uint32_t a, std::uint32_t b) { return id[a] < id[b]; });
+        // permute() moves the kept fields only: every column here follows the ids.
+        Column scratch;
+        for (Column* c : into) c->permute(order.data(), scratch);
+    };
+    group(p.fluid, out.fluid);
+    group(p.wall, out.wall);
+    if (rank_ != root) out.inlet.resize(0);
+    return out;
+}
+
+template <int D>
+DecompositionFigures Decomposition<D>::balance(const Particles<D>& p) const {
+    DecompositionFigures f;
+    f.processes = size_;
+    const double fluid = double(p.fluid.size()), ghosts = double(fluid_ghosts_ + wall_ghosts_);
+    f.fluid_min = std::size_t(min(fluid));
+    f.fluid_max = std::size_t(max(fluid));
+    f.halo_min = std::size_t(min(ghosts));
+    f.halo_max = std::size_t(max(ghosts));
+    f.work_imbalance = last_imbalance_;
+    f.rebalances = rebalances_;
+    f.communication_seconds_max = max(comm_seconds_);
+    return f;
+}
+
+template <int D>
+std::vector<std::pair<std::string, double>> Decomposition<D>::figures(const Particles<D>& p, double wall_seconds) const {
+    const DecompositionFigures d = balance(p);
+    return {{"processes", d.processes},
+            {"fluid_per_process_min", double(d.fluid_min)},
+            {"fluid_per_process_max", double(d.fluid_max)},
+            {"halo_per_process_min", double(d.halo_min)},
+            {"halo_per_process_max", double(d.halo_max)},
+            {"work_imbalance", d.work_imbalance},
+            {"rebalances", double(d.rebalances)},
+            {"communication_seconds", d.communication_seconds_max},
+            {"communication_share", d.communication_seconds_max / std::max(1e-9, wall_seconds)}};
+}
+
+template class Decomposition<2>;
+template class Decomposition<3>;
+
+}  // namespace sphcast

@@ -1,0 +1,114 @@
+#pragma once
+// Domain decomposition on Open MPI with Zoltan's recursive coordinate bisection (RCB).
+//
+// Ownership is a function of place: the process whose RCB box holds a particle owns it
+// (Zoltan_LB_Point_Assign), so migration, the inlet's new rows and the first split of the
+// set-up all agree. Ghosts: a particle goes, as a copy, to every process whose box meets the
+// cube of one support round it (Zoltan_LB_Box_Assign); so every neighbour of an owned
+// particle is present, and with the lattice of the whole group and the (cell, id) order of
+// the sort (neighbours/cell_grid.hpp) each owned particle sums its neighbours in the order a
+// serial run does: the results are bit-identical to one process, whatever the split.
+//
+// The partition is weighted by each particle's work (melt 1, walls wall_weight: they run the
+// wall passes only) and redone when the most loaded process exceeds the mean by `imbalance`.
+#include <mpi.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "sphcast/solver/distribution.hpp"
+
+struct Zoltan_Struct;
+
+namespace sphcast {
+
+struct DecompositionOptions {
+    double imbalance = 0.1;     // rebalance above (1 + imbalance) x the mean work
+    double wall_weight = 0.25;  // a wall particle's work against a melt particle's
+};
+
+// Load balance and communication of a run, for summary.json: minimum and maximum over the
+// processes of the last step.
+struct DecompositionFigures {
+    int processes = 1;
+    std::size_t fluid_min = 0, fluid_max = 0;  // owned melt particles
+    std::size_t halo_min = 0, halo_max = 0;    // ghost copies (melt and walls)
+    double work_imbalance = 0;                 // max / mean work - 1 after the last partition
+    std::size_t rebalances = 0;
+    double communication_seconds_max = 0;      // time in MPI calls, the busiest process
+};
+
+template <int D>
+class Decomposition final : public Distribution<D> {
+public:
+    explicit Decomposition(MPI_Comm comm, DecompositionOptions options = {});
+    ~Decomposition() override;
+    Decomposition(const Decomposition&) = delete;
+    Decomposition& operator=(const Decomposition&) = delete;
+
+    void declare_fields(Particles<D>& p) const override;
+    void start(Particles<D>& p, real support) override;
+    bool exchange(Particles<D>& p, real support) override;
+    CellLattice<D> lattice(const ParticleGroup& g) const override;
+    void sorted(const ParticleGroup& g, const std::vector<std::uint32_t>& order) override;
+    void finish_step(Particles<D>& p, std::size_t spawned) override;
+    void refresh(ParticleGroup& g, std::initializer_list<const char*> fields) const override;
+    double min(double v) const override { return reduce(v, MPI_MIN); }
+    double max(double v) const override { return reduce(v, MPI_MAX); }
+    double sum(double v) const override { return reduce(v, MPI_SUM); }
+
+    int rank() const { return rank_; }
+    int processes() const { return size_; }
+    MPI_Comm comm() const { return comm_; }
+    // The process whose box holds x.
+    int owner(const Vec<D>& x) const;
+    // Max over mean of the work (melt + wall_weight x walls) the processes own now, minus 1.
+    double work_imbalance(const Particles<D>& p) const;
+    // Collective: the figures of the run so far.
+    DecompositionFigures balance(const Particles<D>& p) const;
+    std::vector<std::pair<std::string, double>> figures(const Particles<D>& p, double wall_seconds) const override;
+    // Collective: repartitions now (exchange() does when the imbalance passes the threshold).
+    void rebalance(Particles<D>& p, real support);
+    // Collective: every process's melt and walls (ghosts left out), ordered by id, and the
+    // inlet set, on process `root`; empty groups elsewhere. For the outputs and checkpoints,
+    // which are those of a serial run.
+    Particles<D> gather(const Particles<D>& p) const override;
+
+private:
+    // Per group: the particles sent as ghosts to each process, and where each process's
+    // ghosts sit here (local indices, following every sort).
+    struct GroupHalo {
+        std::vector<std::vector<std::uint32_t>> send, recv;
+        void clear();
+    };
+
+    void partition(const Particles<D>& p, bool all_on_every_process);
+    void keep_owned(ParticleGroup& g);
+    void migrate(ParticleGroup& g);
+    void build_halo(ParticleGroup& g, GroupHalo& h, real support);
+    void drop_ghosts(ParticleGroup& g, GroupHalo& h);
+    // Sends the kept fields of to[q]'s particles to each process q; appends what arrives,
+    // and returns the first index and count of each process's particles.
+    std::vector<std::pair<std::size_t, std::size_t>> send_particles(ParticleGroup& g,
+                                                                     const std::vector<std::vector<std::uint32_t>>& to);
+    void refresh_inlet(ParticleGroup& g, std::initializer_list<const char*> fields) const;
+    GroupHalo* halo_of(const ParticleGroup& g);
+    const GroupHalo* halo_of(const ParticleGroup& g) const;
+    double reduce(double v, MPI_Op op) const;
+    double work(const Particles<D>& p) const;
+
+    MPI_Comm comm_;
+    int rank_ = 0, size_ = 1;
+    DecompositionOptions options_;
+    Zoltan_Struct* zz_ = nullptr;
+    std::vector<double> box_lo_, box_hi_;  // this process's RCB box
+    GroupHalo fluid_halo_, wall_halo_;
+    CellLattice<D> wall_lattice_{};
+    std::size_t rebalances_ = 0, steps_since_rebalance_ = 0;
+    std::size_t fluid_ghosts_ = 0, wall_ghosts_ = 0;  // at the last halo build
+    double last_imbalance_ = 0;
+    mutable double comm_seconds_ = 0;
+};
+
+}  // namespace sphcast

@@ -1,0 +1,36 @@
+#pragma once
+// What a neighbour search needs of a domain decomposition (distributed/decomposition.hpp):
+// the global lattice of cells, so every process lays the same cells a serial run would, and
+// the refresh of ghost copies (halo particles) between the passes of a step. A serial run has
+// neither: Neighbours::halo is null and the grid is laid over the group's own particles.
+#include <cstddef>
+#include <initializer_list>
+
+#include "sphcast/core/particle_group.hpp"
+#include "sphcast/core/vec.hpp"
+
+namespace sphcast {
+
+// The box and count of a group's particles over all processes: cells start at lo and have the
+// size a serial run of count particles would choose, so a neighbour's place in the order of
+// the gather (cell, then id) is the same on every process.
+template <int D>
+struct CellLattice {
+    Vec<D> lo{}, hi{};
+    std::size_t count = 0;
+};
+
+class Halo {
+public:
+    virtual ~Halo() = default;
+    // The ghost copies in group g take their owners' current values of these fields; a pass
+    // calls it after writing a field that a later pass reads of its neighbours.
+    virtual void refresh(ParticleGroup& g, std::initializer_list<const char*> fields) const = 0;
+};
+
+// Refreshes where there is a halo (a distributed run); nothing in a serial one.
+inline void refresh_halo(const Halo* halo, ParticleGroup& g, std::initializer_list<const char*> fields) {
+    if (halo) halo->refresh(g, fields);
+}
+
+}  // namespace sphcast

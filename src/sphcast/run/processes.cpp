@@ -1,0 +1,64 @@
+#include "sphcast/run/processes.hpp"
+
+#ifdef SPHCAST_MPI
+#include <mpi.h>
+
+#include "sphcast/distributed/decomposition.hpp"
+#endif
+
+namespace sphcast {
+
+#ifdef SPHCAST_MPI
+Processes::Processes(int& argc, char**& argv) {
+    int started = 0;
+    MPI_Initialized(&started);
+    if (!started) MPI_Init(&argc, &argv);
+}
+Processes::~Processes() {
+    int started = 0, ended = 0;
+    MPI_Initialized(&started);
+    MPI_Finalized(&ended);
+    if (started && !ended) MPI_Finalize();
+}
+int process_count() {
+    int started = 0, n = 1;
+    MPI_Initialized(&started);
+    if (started) MPI_Comm_size(MPI_COMM_WORLD, &n);
+    return n;
+}
+int process_rank() {
+    int started = 0, r = 0;
+    MPI_Initialized(&started);
+    if (started) MPI_Comm_rank(MPI_COMM_WORLD, &r);
+    return r;
+}
+template <int D>
+std::unique_ptr<Distribution<D>> make_distribution(const Case& c) {
+    if (process_count() < 2) return nullptr;
+    DecompositionOptions o;
+    o.imbalance = c.rebalance_imbalance;
+    return std::make_unique<Decomposition<D>>(MPI_COMM_WORLD, o);
+}
+#else
+Processes::Processes(int&, char**&) {}
+Processes::~Processes() = default;
+int process_count() { return 1; }
+int process_rank() { return 0; }
+template <int D>
+std::unique_ptr<Distribution<D>> make_distribution(const Case&) {
+    return nullptr;
+}
+#endif
+
+bool is_root_process() { return process_rank() == 0; }
+
+void abort_processes([[maybe_unused]] int code) {
+#ifdef SPHCAST_MPI
+    if (process_count() > 1) MPI_Abort(MPI_COMM_WORLD, code);
+#endif
+}
+
+template std::unique_ptr<Distribution<2>> make_distribution<2>(const Case&);
+template std::unique_ptr<Distribution<3>> make_distribution<3>(const Case&);
+
+}  // namespace sphcast

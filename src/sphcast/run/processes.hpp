@@ -1,0 +1,33 @@
+#pragma once
+// The processes of a run: one, or those mpirun started (an MPI build, SPHCAST_MPI). A run on
+// more than one process is decomposed (distributed/decomposition.hpp); its outputs are those of
+// a serial run, written by process 0 from the particles gathered there.
+#include <memory>
+
+#include "sphcast/case/case.hpp"
+#include "sphcast/solver/distribution.hpp"
+
+namespace sphcast {
+
+// Starts MPI where the build has it (a program run without mpirun is one process) and ends
+// it when the program ends.
+class Processes {
+public:
+    Processes(int& argc, char**& argv);
+    ~Processes();
+    Processes(const Processes&) = delete;
+    Processes& operator=(const Processes&) = delete;
+};
+
+int process_count();
+int process_rank();
+bool is_root_process();
+// After an error on several processes: ends them all with this exit code (the others may be
+// waiting for this one); on one process it returns.
+void abort_processes(int code);
+
+// A decomposition over the processes, or null on one.
+template <int D>
+std::unique_ptr<Distribution<D>> make_distribution(const Case& c);
+
+}  // namespace sphcast

@@ -1,0 +1,50 @@
+#pragma once
+// A domain decomposition as the step sees it: the hooks Simulation calls so that a run split
+// over processes computes what one process would (distributed/decomposition.hpp implements
+// them on Open MPI and Zoltan). The physics does not see it, except through the ghost
+// refreshes between passes (neighbours/halo.hpp).
+//
+// Each process owns the melt and walls inside its part of space; ghost copies of the
+// particles within a support of its part (field "halo" = 1) are appended before the sort
+// and dropped after the step. The inlet set, a few rows, is on every process.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sphcast/core/particles.hpp"
+#include "sphcast/neighbours/halo.hpp"
+
+namespace sphcast {
+
+template <int D>
+class Distribution : public Halo {
+public:
+    // The fields the decomposition carries (the halo flag) on every group.
+    virtual void declare_fields(Particles<D>& p) const = 0;
+    // Once, before the first step: every process set up the whole case; each keeps its part
+    // and the ghost copies of the walls next to it.
+    virtual void start(Particles<D>& p, real support) = 0;
+    // Before a step's sort: melt to the process that owns its place (after a rebalance, walls
+    // too), and ghost copies of the neighbours' melt. Returns true when the walls changed.
+    virtual bool exchange(Particles<D>& p, real support) = 0;
+    // The box and count of a group over all processes (the cell lattice of the sort).
+    virtual CellLattice<D> lattice(const ParticleGroup& g) const = 0;
+    // The sort moved group g's particles: new index k holds old order[k].
+    virtual void sorted(const ParticleGroup& g, const std::vector<std::uint32_t>& order) = 0;
+    // After the step's drift: the ghosts go, and of the `spawned` melt particles the inlet
+    // appended, each process keeps those in its part.
+    virtual void finish_step(Particles<D>& p, std::size_t spawned) = 0;
+    // Collective: every process's particles (ghosts left out) on process 0, for the outputs
+    // and checkpoints, which are those of a serial run; empty groups elsewhere.
+    virtual Particles<D> gather(const Particles<D>& p) const = 0;
+    // Collective: load balance and communication figures (for summary.json).
+    virtual std::vector<std::pair<std::string, double>> figures(const Particles<D>& p, double wall_seconds) const = 0;
+    // Reductions over the processes.
+    virtual double min(double v) const = 0;
+    virtual double max(double v) const = 0;
+    virtual double sum(double v) const = 0;
+};
+
+}  // namespace sphcast

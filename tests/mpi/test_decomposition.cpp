@@ -1,0 +1,192 @@
+// The domain decomposition against one process (issue 13), run by ctest under
+// `mpirun --oversubscribe -np 1|2|4`: every process runs the serial reference in memory too,
+// and rank 0 compares the distributed run's particles with it, bit for bit.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sphcast/case/reader.hpp"
+#include "sphcast/distributed/decomposition.hpp"
+#include "sphcast/setup/box_setup.hpp"
+#include "sphcast/setup/inlet_setup.hpp"
+#include "sphcast/setup/solver_config.hpp"
+#include "sphcast/solver/simulation.hpp"
+
+using namespace sphcast;
+
+namespace {
+
+int rank() {
+    int r = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &r);
+    return r;
+}
+int processes() {
+    int n = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &n);
+    return n;
+}
+
+// One melt particle's state, as raw floats: compared bit for bit.
+template <int D>
+struct State {
+    std::uint32_t id;
+    float x[D], v[D], rho;
+    bool operator==(const State& o) const { return std::memcmp(this, &o, sizeof(State)) == 0; }
+};
+
+template <int D>
+std::vector<State<D>> states(const ParticleGroup& f) {
+    std::vector<State<D>> out(f.size());
+    const std::uint32_t* id = integer_field<std::uint32_t>(f, "id");
+    const float* rho = f.scalar_data("density");
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        State<D>& s = out[i];
+        std::memset(&s, 0, sizeof(s));
+        s.id = id[i];
+        const Vec<D> x = vector_at<D>(f, "position", i), v = vector_at<D>(f, "velocity", i);
+        for (int a = 0; a < D; ++a) { s.x[a] = x[a]; s.v[a] = v[a]; }
+        s.rho = rho[i];
+    }
+    std::sort(out.begin(), out.end(), [](const State<D>& a, const State<D>& b) { return a.id < b.id; });
+    return out;
+}
+
+// Every process's melt, gathered on rank 0 and ordered by id.
+template <int D>
+std::vector<State<D>> gathered(const ParticleGroup& f) {
+    const std::vector<State<D>> mine = states<D>(f);
+    const int bytes = int(mine.size() * sizeof(State<D>));
+    std::vector<int> counts(static_cast<std::size_t>(processes()));
+    std::vector<int> offsets(counts.size() + 1, 0);
+    MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    for (std::size_t q = 0; q < counts.size(); ++q) offsets[q + 1] = offsets[q] + counts[q];
+    std::vector<State<D>> all(std::size_t(offsets.back()) / sizeof(State<D>));
+    MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, 0, MPI_COMM_WORLD);
+    std::sort(all.begin(), all.end(), [](const State<D>& a, const State<D>& b) { return a.id < b.id; });
+    return all;
+}
+
+struct Comparison {
+    std::size_t serial = 0, distributed = 0, differing = 0;
+    bool ids_unique = true;
+};
+
+// Runs the case serially and decomposed for `steps` steps; on rank 0, how they compare.
+template <int D>
+Comparison compare(const Case& c, int steps, bool with_inlet, DecompositionFigures* figures = nullptr) {
+    auto build = [&](bool distributed) {
+        sphcast::Setup<D> setup = build_box_setup<D>(c);
+        std::optional<Inlet<D>> inlet;
+        if (with_inlet) inlet = place_inlet<D>(c, inlet_shape_of<D>(c), setup.particles);
+        std::unique_ptr<Distribution<D>> dist;
+        if (distributed) dist = std::make_unique<Decomposition<D>>(MPI_COMM_WORLD);
+        return Simulation<D>(solver_config_of(c), std::move(setup.particles), setup.domain, std::move(inlet), {}, std::move(dist));
+    };
+    Simulation<D> serial = build(false), split = build(true);
+    for (int k = 0; k < steps; ++k) {
+        serial.step(1e9);
+        split.step(1e9);
+    }
+    EXPECT_EQ(serial.time(), split.time()) << "the time steps differ";
+    const auto all = gathered<D>(split.particles().fluid);
+    if (figures) *figures = static_cast<const Decomposition<D>*>(split.distribution())->balance(split.particles());
+    Comparison r;
+    if (rank() != 0) return r;
+    const auto ref = states<D>(serial.particles().fluid);
+    r.serial = ref.size();
+    r.distributed = all.size();
+    for (std::size_t i = 1; i < all.size(); ++i) r.ids_unique = r.ids_unique && all[i - 1].id != all[i].id;
+    if (ref.size() == all.size())
+        for (std::size_t i = 0; i < ref.size(); ++i) r.differing += !(ref[i] == all[i]);
+    return r;
+}
+
+std::string root(const std::string& file) { return std::string(SPHCAST_SOURCE_DIR) + "/" + file; }
+
+}  // namespace
+
+// The 2D dam break (a / dp = 20) for 70 steps: past the MLS filter at steps 30 and 60 and a
+// rebalance check at 20; the melt's positions, velocities and densities bit-identical.
+TEST(Decomposition, DamBreak2dIsBitIdenticalToOneProcess) {
+    const Case c = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
+    DecompositionFigures fig;
+    const Comparison r = compare<2>(c, 70, false, &fig);
+    if (rank() != 0) return;
+    EXPECT_GT(r.serial, 500u);
+    EXPECT_EQ(r.distributed, r.serial);
+    EXPECT_TRUE(r.ids_unique);
+    EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
+    if (processes() > 1) { EXPECT_GT(fig.halo_max, 0u); }
+}
+
+// The 3D hydrostatic tank (H / dp = 10) for 40 steps: walls on five faces, no-slip, MLS.
+TEST(Decomposition, Hydrostatic3dIsBitIdenticalToOneProcess) {
+    const Case c = read_case(root("cases/hydrostatic_3d.yaml"), {"particles.spacing=0.005"});
+    const Comparison r = compare<3>(c, 40, false);
+    if (rank() != 0) return;
+    EXPECT_GT(r.serial, 500u);
+    EXPECT_EQ(r.distributed, r.serial);
+    EXPECT_TRUE(r.ids_unique);
+    EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
+}
+
+// A channel fed by the inlet and emptied through an outlet: new rows are made on the process
+// that owns their place, with the ids a serial run gives them.
+TEST(Decomposition, InletChannelIsBitIdenticalToOneProcess) {
+    const Case c = read_case_text(R"(
+dimension: 2
+particles: {spacing: 0.0005}
+fluid: {max_velocity: 1.5}
+gravity: [0, 0]
+time: {end: 0.1, output_interval: 0.01}
+geometry:
+  wall_planes:
+    - {axis: y, position: 0, fluid_side: 1, min: [-0.006, 0], max: [0.05, 0]}
+    - {axis: y, position: 0.01, fluid_side: -1, min: [-0.006, 0], max: [0.05, 0]}
+  outlets:
+    - {min: [0.012, -0.01], max: [0.1, 0.02]}
+inlet: {shape: segment, centre: [0, 0.005], normal: [1, 0], width: 0.0095, velocity: 3.0}
+)", "channel.yaml");
+    const Comparison r = compare<2>(c, 400, true);
+    if (rank() != 0) return;
+    EXPECT_GT(r.serial, 200u);
+    EXPECT_EQ(r.distributed, r.serial);
+    EXPECT_TRUE(r.ids_unique);
+    EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
+}
+
+// After a rebalance no process holds more than 1.1 x the mean work.
+TEST(Decomposition, RebalanceBoundsTheWorkImbalance) {
+    const Case c = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
+    sphcast::Setup<2> setup = build_box_setup<2>(c);
+    auto dist = std::make_unique<Decomposition<2>>(MPI_COMM_WORLD);
+    Decomposition<2>* d = dist.get();
+    Simulation<2> sim(solver_config_of(c), std::move(setup.particles), setup.domain, std::nullopt, {}, std::move(dist));
+    while (sim.time() < 0.1) sim.step(0.1);  // the column has spread along the tank
+    const double before = d->work_imbalance(sim.particles());
+    d->rebalance(sim.particles(), sim.neighbours().fluid.support());
+    const double after = d->work_imbalance(sim.particles());
+    if (rank() == 0) std::printf("work imbalance before %.3f, after %.3f on %d processes\n", before, after, processes());
+    EXPECT_LE(after, 0.1);
+}
+
+int main(int argc, char** argv) {
+    MPI_Init(&argc, &argv);
+    ::testing::InitGoogleTest(&argc, argv);
+    // Only rank 0 reports.
+    if (rank() != 0) {
+        auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+        delete listeners.Release(listeners.default_result_printer());
+    }
+    const int failed = RUN_ALL_TESTS();
+    int any = 0;
+    MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Finalize();
+    return any;
+}
