@@ -140,6 +140,9 @@ if(SPHCAST_MPI)
     set_tests_properties(Decomposition.Processes${np} PROPERTIES TIMEOUT 900
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1;GOMP_SPINCOUNT=2000")
   endforeach()
+  add_test(NAME Decomposition.CliRunsMatchOneProcess
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/mpi/cli_runs.py $<TARGET_FILE:sphcast> ${MPIEXEC_EXECUTABLE} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Decomposition.CliRunsMatchOneProcess PROPERTIES TIMEOUT 1200)
 endif()
 
 find_package(benchmark QUIET)

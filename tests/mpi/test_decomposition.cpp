@@ -13,6 +13,7 @@
 #include "sphcast/case/reader.hpp"
 #include "sphcast/distributed/decomposition.hpp"
 #include "sphcast/setup/box_setup.hpp"
+#include "sphcast/setup/case_setup.hpp"
 #include "sphcast/setup/inlet_setup.hpp"
 #include "sphcast/setup/solver_config.hpp"
 #include "sphcast/solver/simulation.hpp"
@@ -75,28 +76,37 @@ std::vector<State<D>> gathered(const ParticleGroup& f) {
 struct Comparison {
     std::size_t serial = 0, distributed = 0, differing = 0;
     bool ids_unique = true;
+    std::size_t steps_with_other_count = 0;  // steps after which the processes' melt did not add up
 };
+
+enum class SetUp { box, box_with_inlet, die };
 
 // Runs the case serially and decomposed for `steps` steps; on rank 0, how they compare.
 template <int D>
-Comparison compare(const Case& c, int steps, bool with_inlet, DecompositionFigures* figures = nullptr) {
+Comparison compare(const Case& c, int steps, SetUp how, DecompositionFigures* figures = nullptr) {
     auto build = [&](bool distributed) {
-        sphcast::Setup<D> setup = build_box_setup<D>(c);
-        std::optional<Inlet<D>> inlet;
-        if (with_inlet) inlet = place_inlet<D>(c, inlet_shape_of<D>(c), setup.particles);
         std::unique_ptr<Distribution<D>> dist;
         if (distributed) dist = std::make_unique<Decomposition<D>>(MPI_COMM_WORLD);
+        if (how == SetUp::die) {
+            CaseSetup<D> s = build_case_setup<D>(c);
+            return Simulation<D>(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet), {}, std::move(dist));
+        }
+        sphcast::Setup<D> setup = build_box_setup<D>(c);
+        std::optional<Inlet<D>> inlet;
+        if (how == SetUp::box_with_inlet) inlet = place_inlet<D>(c, inlet_shape_of<D>(c), setup.particles);
         return Simulation<D>(solver_config_of(c), std::move(setup.particles), setup.domain, std::move(inlet), {}, std::move(dist));
     };
     Simulation<D> serial = build(false), split = build(true);
+    Comparison r;
     for (int k = 0; k < steps; ++k) {
         serial.step(1e9);
         split.step(1e9);
+        const double count = split.distribution()->sum(double(split.particles().fluid.size()));
+        r.steps_with_other_count += count != double(serial.particles().fluid.size());
     }
     EXPECT_EQ(serial.time(), split.time()) << "the time steps differ";
     const auto all = gathered<D>(split.particles().fluid);
     if (figures) *figures = static_cast<const Decomposition<D>*>(split.distribution())->balance(split.particles());
-    Comparison r;
     if (rank() != 0) return r;
     const auto ref = states<D>(serial.particles().fluid);
     r.serial = ref.size();
@@ -116,24 +126,26 @@ std::string root(const std::string& file) { return std::string(SPHCAST_SOURCE_DI
 TEST(Decomposition, DamBreak2dIsBitIdenticalToOneProcess) {
     const Case c = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
     DecompositionFigures fig;
-    const Comparison r = compare<2>(c, 70, false, &fig);
+    const Comparison r = compare<2>(c, 70, SetUp::box, &fig);
     if (rank() != 0) return;
     EXPECT_GT(r.serial, 500u);
     EXPECT_EQ(r.distributed, r.serial);
     EXPECT_TRUE(r.ids_unique);
     EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
+    EXPECT_EQ(r.steps_with_other_count, 0u);
     if (processes() > 1) { EXPECT_GT(fig.halo_max, 0u); }
 }
 
 // The 3D hydrostatic tank (H / dp = 10) for 40 steps: walls on five faces, no-slip, MLS.
 TEST(Decomposition, Hydrostatic3dIsBitIdenticalToOneProcess) {
     const Case c = read_case(root("cases/hydrostatic_3d.yaml"), {"particles.spacing=0.005"});
-    const Comparison r = compare<3>(c, 40, false);
+    const Comparison r = compare<3>(c, 40, SetUp::box);
     if (rank() != 0) return;
     EXPECT_GT(r.serial, 500u);
     EXPECT_EQ(r.distributed, r.serial);
     EXPECT_TRUE(r.ids_unique);
     EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
+    EXPECT_EQ(r.steps_with_other_count, 0u);
 }
 
 // A channel fed by the inlet and emptied through an outlet: new rows are made on the process
@@ -153,11 +165,25 @@ geometry:
     - {min: [0.012, -0.01], max: [0.1, 0.02]}
 inlet: {shape: segment, centre: [0, 0.005], normal: [1, 0], width: 0.0095, velocity: 3.0}
 )", "channel.yaml");
-    const Comparison r = compare<2>(c, 400, true);
+    const Comparison r = compare<2>(c, 400, SetUp::box_with_inlet);
     if (rank() != 0) return;
     EXPECT_GT(r.serial, 200u);
     EXPECT_EQ(r.distributed, r.serial);
     EXPECT_TRUE(r.ids_unique);
+    EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
+    EXPECT_EQ(r.steps_with_other_count, 0u);
+}
+
+// The S-channel (dp = 2 mm) through its gate for 2 500 steps (13 ms, past the first bend): the
+// melt count adds up after every step, ids stay unique, the state is bit-identical.
+TEST(Decomposition, SChannelConservesParticlesAndIsBitIdentical) {
+    const Case c = read_case(root("cases/s_channel_2d.yaml"), {"particles.spacing=0.002"});
+    const Comparison r = compare<2>(c, 2500, SetUp::die);
+    if (rank() != 0) return;
+    EXPECT_GT(r.serial, 300u);
+    EXPECT_EQ(r.distributed, r.serial);
+    EXPECT_TRUE(r.ids_unique);
+    EXPECT_EQ(r.steps_with_other_count, 0u);
     EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
 }
 

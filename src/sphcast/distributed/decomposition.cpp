@@ -2,6 +2,8 @@
 
 #include <zoltan.h>
 
+#include "sphcast/core/error.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <limits>
@@ -366,9 +368,13 @@ void Decomposition<D>::start(Particles<D>& p, real support) {
         }
     }
     if (p.wall.empty()) wall_lattice_.lo = wall_lattice_.hi = Vec<D>{};
+    const double total = double(p.fluid.size() + p.wall.size());
     partition(p, true);
     keep_owned(p.fluid);
     keep_owned(p.wall);
+    if (min(double(p.fluid.size() + p.wall.size())) == 0)
+        throw InputError(std::to_string(size_) + " processes for " + std::to_string(std::size_t(total)) +
+                         " particles leave a process with none: run on fewer processes (mpirun -np), or refine particles.spacing");
     build_halo(p.wall, wall_halo_, support);
     last_imbalance_ = work_imbalance(p);
 }

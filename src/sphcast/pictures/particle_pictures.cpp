@@ -1,5 +1,6 @@
 #include "sphcast/pictures/particle_pictures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -24,6 +25,17 @@ std::vector<double> field_values(const ParticleGroup& fluid, PictureField field)
     return v;
 }
 
+// A group's particles in id order: discs painted over each other come out the same whatever
+// order the run holds them in (a distributed run gathers them by process).
+std::vector<std::size_t> by_id(const ParticleGroup& g) {
+    std::vector<std::size_t> order(g.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    if (!g.has("id")) return order;
+    const std::uint32_t* id = integer_field<std::uint32_t>(g, "id");
+    std::sort(order.begin(), order.end(), [id](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+    return order;
+}
+
 const char* field_label(PictureField field) { return field == PictureField::pressure ? "pressure [kPa]" : "speed [m/s]"; }
 
 template <int D>
@@ -41,20 +53,25 @@ PlotFrame particle_frame(const Particles<D>& p, PictureField field, double dp,
                          const OrthoView& view) {
     PlotFrame f;
     const std::vector<double> v = field_values<D>(p.fluid, field);
+    const std::vector<std::size_t> fluid = by_id(p.fluid);
     if constexpr (D == 2) {
-        for (std::size_t i = 0; i < p.fluid.size(); ++i) {
+        for (std::size_t i : fluid) {
             const Vec<2> x = vector_at<2>(p.fluid, "position", i);
             f.discs.push_back({x[0], x[1], v[i]});
         }
-        for (std::size_t i = 0; i < p.wall.size(); ++i) {
+        for (std::size_t i : by_id(p.wall)) {
             const Vec<2> x = vector_at<2>(p.wall, "position", i);
             f.walls.push_back({{x[0], x[1]}});
         }
         f.outlines = outlines;
     } else {
-        std::vector<Vec<3, double>> x(p.fluid.size());
-        for (std::size_t i = 0; i < x.size(); ++i) x[i] = as_double(vector_at<3>(p.fluid, "position", i));
-        f = projected_frame(view, x, v);
+        std::vector<Vec<3, double>> x(fluid.size());
+        std::vector<double> values(fluid.size());
+        for (std::size_t k = 0; k < fluid.size(); ++k) {
+            x[k] = as_double(vector_at<3>(p.fluid, "position", fluid[k]));
+            values[k] = v[fluid[k]];
+        }
+        f = projected_frame(view, x, values);
         f.outlines = project_polylines(view, outlines);
     }
     f.disc_radius = 0.5 * dp;

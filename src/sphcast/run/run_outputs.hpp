@@ -3,6 +3,7 @@
 // indexed by particles.pvd and the picture; and the four sheet snapshots that make
 // snapshots.png at the end. Its history travels in the checkpoint, so a resumed run appends
 // to the same files.
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -40,6 +41,14 @@ public:
         if constexpr (A::loading) sheet_.assign(shots, SheetShot{make_particles<D>(config_), {}});
         for (SheetShot& s : sheet_) {
             s.particles.for_each_group([&](ParticleGroup& g) { a(g); });
+            // The melt's pressure colours the panels; a group's archive leaves derived fields out.
+            ParticleGroup& f = s.particles.fluid;
+            std::vector<float> pressure(f.scalar_data("pressure"), f.scalar_data("pressure") + f.size());
+            a(pressure);
+            if constexpr (A::loading) {
+                if (pressure.size() != f.size()) a.fail("a sheet snapshot's pressures do not match its particles");
+                std::copy(pressure.begin(), pressure.end(), f.scalar("pressure").v);
+            }
             a(s.title);
         }
         a(snapshots_);

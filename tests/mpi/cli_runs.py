@@ -1,0 +1,110 @@
+#!/usr/bin/python3
+"""The CLI under mpirun against one process (issue 13), on the S-channel at dp = 2 mm to the
+paper's last snapshot time: the fill fraction at the paper's four times within 0.5 % of the
+cavity, the melt's mass and count exact, the same pictures, fill map and voids table on 2 and
+4 processes; a checkpoint written on 2 processes resumes on 2 (and on 4) to the uninterrupted
+run's results; too many processes for a case is refused with a message.
+
+usage: cli_runs.py SPHCAST MPIEXEC SOURCE_DIR"""
+import csv
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+sphcast, mpiexec, source = sys.argv[1], sys.argv[2], pathlib.Path(sys.argv[3])
+case = str(source / "cases" / "s_channel_2d.yaml")
+common = ["--set", "particles.spacing=0.002", "--set", "time.end=0.05364", "--threads", "1", "--overwrite"]
+env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", GOMP_SPINCOUNT="2000")
+failures = []
+
+
+def run(np, args, expect_ok=True):
+    cmd = ([mpiexec, "--oversubscribe", "-np", str(np)] if np else []) + [sphcast] + args
+    r = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=900)
+    if expect_ok and r.returncode != 0:
+        sys.exit(f"{' '.join(cmd)} failed ({r.returncode}):\n{r.stderr[-3000:]}")
+    return r
+
+
+def summary_of(d):
+    return json.loads((d / "summary.json").read_text())["figures"]
+
+
+def series(d):
+    with open(d / "series.csv") as f:
+        return list(csv.DictReader(f))
+
+
+def at_times(rows, times):
+    out = []
+    for t in times:
+        out.append(min(rows, key=lambda r: abs(float(r["time"]) - t)))
+    return out
+
+
+def same_bytes(a, b, name):
+    if (a / name).read_bytes() != (b / name).read_bytes():
+        failures.append(f"{b / name} differs from {a / name}")
+
+
+PHYSICS = ["fill_fraction", "fluid_particles", "max_density_deviation", "steps", "end_time", "injected_mass",
+           "last_to_fill_x", "last_to_fill_y", "particles_outside_walls"]
+
+with tempfile.TemporaryDirectory() as tmp:
+    tmp = pathlib.Path(tmp)
+    dirs = {n: tmp / f"np{n}" for n in (1, 2, 4)}
+    for n, d in dirs.items():
+        run(n if n > 1 else 0, ["run", case, "--out", str(d)] + common)
+    paper = [0.00715, 0.02503, 0.03934, 0.05364]
+    ref = at_times(series(dirs[1]), paper)
+    ref_summary = summary_of(dirs[1])
+    for n in (2, 4):
+        rows = at_times(series(dirs[n]), paper)
+        for t, a, b in zip(paper, ref, rows):
+            fa, fb = float(a["fill_fraction"]), float(b["fill_fraction"])
+            print(f"np {n}: t = {1e3 * t:.2f} ms fill {100 * fb:.3f} % (one process {100 * fa:.3f} %)")
+            if abs(fa - fb) > 0.005:
+                failures.append(f"np {n}: fill at {t} s is {fb}, one process {fa}")
+            for key in ("total_mass", "fluid_particles", "injected_mass"):
+                if a[key] != b[key]:
+                    failures.append(f"np {n}: {key} at {t} s is {b[key]}, one process {a[key]}")
+        summary = summary_of(dirs[n])
+        for key in PHYSICS:
+            if key not in ref_summary or summary.get(key) != ref_summary[key]:
+                failures.append(f"np {n}: summary {key} = {summary.get(key)}, one process {ref_summary.get(key)}")
+        for key in ("processes", "fluid_per_process_min", "fluid_per_process_max", "halo_per_process_max",
+                    "communication_share"):
+            if key not in summary:
+                failures.append(f"np {n}: summary.json lacks {key}")
+        print(f"np {n}: melt per process {summary.get('fluid_per_process_min')}-{summary.get('fluid_per_process_max')}, "
+              f"halo up to {summary.get('halo_per_process_max')}, communication {100 * summary.get('communication_share', 0):.0f} %")
+        for name in ("series.csv", "voids.csv", "fill.vti", "fill_time.png", "snapshots.png"):
+            same_bytes(dirs[1], dirs[n], name)
+
+    # Checkpoint on 2 processes, resume on 2 and on 4: the uninterrupted 2-process run's results.
+    for resume_np in (2, 4):
+        cp = tmp / f"cp{resume_np}"
+        run(2, ["run", case, "--out", str(cp), "--stop-after-steps", "2500"] + common)
+        run(resume_np, ["resume", str(cp), "--threads", "1"])
+        for name in ("series.csv", "voids.csv", "fill.vti", "snapshots.png"):
+            same_bytes(dirs[2], cp, name)
+        last = sorted((dirs[2] / "particles").glob("*.vtu"))[-1].name
+        if resume_np == 2:
+            same_bytes(dirs[2] / "particles", cp / "particles", last)
+
+    # More processes than a tiny case has particles: a clear error, not a hang.
+    tiny = tmp / "tiny.yaml"
+    tiny.write_text("dimension: 2\nparticles: {spacing: 0.01}\nfluid: {max_velocity: 2.0}\ntime: {end: 0.01, output_interval: 0.01}\n"
+                    "geometry:\n  fluid_boxes:\n    - {min: [0, 0], max: [0.015, 0.005]}\n")
+    r = run(4, ["run", str(tiny), "--out", str(tmp / "tiny"), "--threads", "1"], expect_ok=False)
+    if r.returncode == 0 or "processes for" not in r.stderr:
+        failures.append(f"4 processes on a 4-particle case: exit {r.returncode}, stderr: {r.stderr[-500:]}")
+    else:
+        print("refused:", [l for l in r.stderr.splitlines() if "processes for" in l][0])
+
+for f in failures:
+    print("FAIL:", f)
+sys.exit(1 if failures else 0)
