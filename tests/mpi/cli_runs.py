@@ -3,7 +3,8 @@
 paper's last snapshot time: the fill fraction at the paper's four times within 0.5 % of the
 cavity, the melt's mass and count exact, the same pictures, fill map and voids table on 2 and
 4 processes; a checkpoint written on 2 processes resumes on 2 (and on 4) to the uninterrupted
-run's results; too many processes for a case is refused with a message.
+run's results; the jet's pressure probe reads the same on 2 processes; too many processes for
+a case is refused with a message.
 
 usage: cli_runs.py SPHCAST MPIEXEC SOURCE_DIR"""
 import csv
@@ -94,6 +95,13 @@ with tempfile.TemporaryDirectory() as tmp:
         last = sorted((dirs[2] / "particles").glob("*.vtu"))[-1].name
         if resume_np == 2:
             same_bytes(dirs[2] / "particles", cp / "particles", last)
+
+    # Pressure probes read where their point's owner computed them: probes.csv as on one process.
+    jet = [str(source / "cases" / "jet_impingement_2d.yaml"), "--set", "time.end=0.008", "--set",
+           "validation.type=none", "--threads", "1", "--overwrite"]
+    for n in (1, 2):
+        run(n if n > 1 else 0, ["run"] + jet[:1] + ["--out", str(tmp / f"jet{n}")] + jet[1:])
+    same_bytes(tmp / "jet1", tmp / "jet2", "probes.csv")
 
     # More processes than a tiny case has particles: a clear error, not a hang.
     tiny = tmp / "tiny.yaml"

@@ -36,8 +36,16 @@ public:
     void declare_fields(Particles<D>&) const override {}
 
     void rates(Particles<D>& p, const Neighbours<D>& n, double time) override {
+        std::vector<double> values;
+        for (const Vec<D>& x : points_) values.push_back(probe_pressure<D>(p.fluid, n.fluid, kernel_, x));
+        if (n.halo) {
+            std::vector<double> at;
+            for (const Vec<D>& x : points_)
+                for (int a = 0; a < D; ++a) at.push_back(x[a]);
+            n.halo->from_owners(D, at, values);
+        }
         std::vector<double> row{time};
-        for (const Vec<D>& x : points_) row.push_back(probe_pressure<D>(p.fluid, n.fluid, kernel_, x));
+        row.insert(row.end(), values.begin(), values.end());
         rows_.push_back(std::move(row));
     }
 

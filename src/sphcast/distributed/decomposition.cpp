@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -91,11 +92,11 @@ std::size_t record_bytes(const std::vector<Column*>& cols) {
 }
 
 // Column by column, the listed particles' values, appended to out.
-void pack(const std::vector<Column*>& cols, const std::vector<std::uint32_t>& idx, std::vector<std::byte>& out) {
+void pack(const std::vector<Column*>& cols, const std::vector<std::uint32_t>& idx, Bytes& out) {
     for (const Column* c : cols) {
-        const std::size_t e = c->element_bytes(), at = out.size();
-        out.resize(at + e * idx.size());
-        for (std::size_t n = 0; n < idx.size(); ++n) std::memcpy(out.data() + at + n * e, c->at(idx[n]), e);
+        const std::size_t e = c->element_bytes();
+        std::byte* to = out.grow(e * idx.size());
+        for (std::size_t n = 0; n < idx.size(); ++n) std::memcpy(to + n * e, c->at(idx[n]), e);
     }
 }
 // The inverse: values of count particles, column by column, into the listed places.
@@ -119,6 +120,19 @@ std::uint8_t* halo_flags(ParticleGroup& g) { return integer_field<std::uint8_t>(
 
 }  // namespace
 
+std::byte* Bytes::grow(std::size_t n) {
+    if (used_ + n > capacity_) {
+        const std::size_t capacity = std::max(used_ + n, capacity_ + capacity_ / 2);
+        std::unique_ptr<std::byte[]> fresh(new std::byte[capacity]);  // not zeroed: every byte is written before it is sent
+        if (used_) std::memcpy(fresh.get(), data_.get(), used_);
+        data_ = std::move(fresh);
+        capacity_ = capacity;
+    }
+    std::byte* at = data_.get() + used_;
+    used_ += n;
+    return at;
+}
+
 template <int D>
 void Decomposition<D>::GroupHalo::clear() {
     for (auto& s : send) s.clear();
@@ -141,6 +155,8 @@ Decomposition<D>::Decomposition(MPI_Comm comm, DecompositionOptions options) : c
                                      {"OBJ_WEIGHT_DIM", "1"}, {"NUM_GID_ENTRIES", "1"}, {"NUM_LID_ENTRIES", "1"},
                                      {"IMBALANCE_TOL", "1.02"}})
         Zoltan_Set_Param(zz_, key, value);
+    send_bytes_.resize(static_cast<std::size_t>(size_));
+    recv_bytes_.resize(static_cast<std::size_t>(size_));
     for (GroupHalo* h : {&fluid_halo_, &wall_halo_}) {
         h->send.resize(static_cast<std::size_t>(size_));
         h->recv.resize(static_cast<std::size_t>(size_));
@@ -173,6 +189,7 @@ double Decomposition<D>::reduce(double v, MPI_Op op) const {
     Timed t{comm_seconds_};
     double out = v;
     MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, op, comm_);
+    ++collectives_;
     return out;
 }
 
@@ -186,6 +203,16 @@ double Decomposition<D>::work(const Particles<D>& p) const {
         return double(n);
     };
     return owned(p.fluid) + options_.wall_weight * owned(p.wall);
+}
+
+template <int D>
+std::size_t Decomposition<D>::owned(const Particles<D>& p) const {
+    std::size_t n = rank_ == 0 ? p.inlet.size() : 0;
+    for (const ParticleGroup* g : {&p.fluid, &p.wall}) {
+        const std::uint8_t* halo = integer_field<std::uint8_t>(*g, "halo");
+        for (std::size_t i = 0; i < g->size(); ++i) n += !halo[i];
+    }
+    return n;
 }
 
 template <int D>
@@ -252,9 +279,10 @@ std::vector<std::pair<std::size_t, std::size_t>> Decomposition<D>::send_particle
     {
         Timed t{comm_seconds_};
         MPI_Alltoall(send_n.data(), 1, MPI_INT, recv_n.data(), 1, MPI_INT, comm_);
+        ++collectives_;
     }
-    std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(size_));
-    std::vector<std::vector<std::byte>> in(static_cast<std::size_t>(size_));
+    std::vector<Bytes>& out = send_bytes_;
+    std::vector<Bytes>& in = recv_bytes_;
     std::vector<MPI_Request> requests;
     std::vector<std::pair<std::size_t, std::size_t>> ranges(static_cast<std::size_t>(size_));
     std::size_t total = 0;
@@ -267,7 +295,8 @@ std::vector<std::pair<std::size_t, std::size_t>> Decomposition<D>::send_particle
         for (int q = 0; q < size_; ++q) {
             const std::size_t k = std::size_t(q);
             if (recv_n[k] > 0) {
-                in[k].resize(std::size_t(recv_n[k]) * rec);
+                in[k].clear();
+                in[k].grow(std::size_t(recv_n[k]) * rec);
                 requests.emplace_back();
                 MPI_Irecv(in[k].data(), mpi_count(in[k].size()), MPI_BYTE, q, 11, comm_, &requests.back());
             }
@@ -275,9 +304,12 @@ std::vector<std::pair<std::size_t, std::size_t>> Decomposition<D>::send_particle
         for (int q = 0; q < size_; ++q) {
             const std::size_t k = std::size_t(q);
             if (send_n[k] == 0) continue;
+            out[k].clear();
             pack(cols, to[k], out[k]);
             requests.emplace_back();
             MPI_Isend(out[k].data(), mpi_count(out[k].size()), MPI_BYTE, q, 11, comm_, &requests.back());
+            ++messages_;
+            bytes_sent_ += out[k].size();
         }
         MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
     }
@@ -296,7 +328,8 @@ void Decomposition<D>::migrate(ParticleGroup& g) {
     const std::uint8_t* halo = halo_flags(g);
     std::vector<std::vector<std::uint32_t>> to(static_cast<std::size_t>(size_));
     const std::size_t n = g.size();
-    std::vector<char> leaving(n, 0);
+    std::vector<char>& leaving = flags_;
+    leaving.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
         if (halo[i]) continue;
         const int q = owner(x[i]);
@@ -349,8 +382,8 @@ void Decomposition<D>::build_halo(ParticleGroup& g, GroupHalo& h, real support) 
 template <int D>
 void Decomposition<D>::drop_ghosts(ParticleGroup& g, GroupHalo& h) {
     const std::uint8_t* halo = halo_flags(g);
-    std::vector<char> ghost(halo, halo + g.size());
-    g.erase_flagged(ghost);
+    flags_.assign(halo, halo + g.size());
+    g.erase_flagged(flags_);
     h.clear();
 }
 
@@ -427,6 +460,7 @@ CellLattice<D> Decomposition<D>::lattice(const ParticleGroup& g) const {
         MPI_Allreduce(lo, glo, D, MPI_FLOAT, MPI_MIN, comm_);
         MPI_Allreduce(hi, ghi, D, MPI_FLOAT, MPI_MAX, comm_);
         MPI_Allreduce(&n, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
+        collectives_ += 3;
     }
     l.count = std::size_t(total);
     for (int a = 0; a < D; ++a) { l.lo[a] = total ? glo[a] : 0; l.hi[a] = total ? ghi[a] : 0; }
@@ -461,7 +495,8 @@ void Decomposition<D>::finish_step(Particles<D>& p, std::size_t spawned) {
     const VectorRef<D> x = vector_field<D>(f, "position");
     const std::uint8_t* halo = halo_flags(f);
     const std::size_t n = f.size(), first_new = n - spawned;
-    std::vector<char> gone(n, 0);
+    std::vector<char>& gone = flags_;
+    gone.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) gone[i] = halo[i] || (i >= first_new && owner(x[i]) != rank_);
     f.erase_flagged(gone);
     fluid_halo_.clear();
@@ -478,28 +513,48 @@ void Decomposition<D>::refresh(ParticleGroup& g, std::initializer_list<const cha
     const std::vector<Column*> cols = named_columns(g, fields);
     const std::size_t rec = record_bytes(cols);
     if (rec == 0) return;
-    std::vector<std::vector<std::byte>> out(static_cast<std::size_t>(size_)), in(static_cast<std::size_t>(size_));
+    std::vector<Bytes>& out = send_bytes_;
+    std::vector<Bytes>& in = recv_bytes_;
     std::vector<MPI_Request> requests;
     Timed t{comm_seconds_};
     for (int q = 0; q < size_; ++q) {
         const auto& r = h->recv[std::size_t(q)];
         if (r.empty()) continue;
-        in[std::size_t(q)].resize(r.size() * rec);
+        in[std::size_t(q)].clear();
+        in[std::size_t(q)].grow(r.size() * rec);
         requests.emplace_back();
         MPI_Irecv(in[std::size_t(q)].data(), mpi_count(in[std::size_t(q)].size()), MPI_BYTE, q, 12, comm_, &requests.back());
     }
     for (int q = 0; q < size_; ++q) {
         const auto& s = h->send[std::size_t(q)];
         if (s.empty()) continue;
+        out[std::size_t(q)].clear();
         pack(cols, s, out[std::size_t(q)]);
         requests.emplace_back();
         MPI_Isend(out[std::size_t(q)].data(), mpi_count(out[std::size_t(q)].size()), MPI_BYTE, q, 12, comm_, &requests.back());
+        ++messages_;
+        bytes_sent_ += out[std::size_t(q)].size();
     }
     MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
     for (int q = 0; q < size_; ++q) {
         const auto& r = h->recv[std::size_t(q)];
         if (!r.empty()) unpack(cols, r.size(), [&r](std::size_t n) { return std::size_t(r[n]); }, in[std::size_t(q)].data());
     }
+}
+
+template <int D>
+void Decomposition<D>::from_owners(int dim, const std::vector<double>& points, std::vector<double>& values) const {
+    // Every value but the owner's is 0 in the sum; NaN (no fluid in reach) passes through.
+    std::vector<double> mine(values.size(), 0.0), all(values.size(), 0.0);
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        Vec<D> x{};
+        for (int a = 0; a < std::min(dim, D); ++a) x[a] = real(points[k * std::size_t(dim) + std::size_t(a)]);
+        if (owner(x) == rank_) mine[k] = values[k];
+    }
+    Timed t{comm_seconds_};
+    MPI_Allreduce(mine.data(), all.data(), int(values.size()), MPI_DOUBLE, MPI_SUM, comm_);
+    ++collectives_;
+    values = all;
 }
 
 // The inlet set is on every process: the owner of each inlet particle's place sends its values
@@ -512,8 +567,8 @@ void Decomposition<D>::refresh_inlet(ParticleGroup& g, std::initializer_list<con
     std::vector<std::uint32_t> mine;
     for (std::size_t i = 0; i < g.size(); ++i)
         if (owner(x[i]) == rank_) mine.push_back(std::uint32_t(i));
-    std::vector<std::byte> out(mine.size() * sizeof(std::uint32_t));
-    std::memcpy(out.data(), mine.data(), out.size());
+    Bytes out;
+    std::memcpy(out.grow(mine.size() * sizeof(std::uint32_t)), mine.data(), mine.size() * sizeof(std::uint32_t));
     pack(cols, mine, out);
     const int bytes = mpi_count(out.size());
     std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(std::size_t(size_) + 1, 0);
@@ -522,6 +577,7 @@ void Decomposition<D>::refresh_inlet(ParticleGroup& g, std::initializer_list<con
     for (int q = 0; q < size_; ++q) offsets[std::size_t(q) + 1] = offsets[std::size_t(q)] + counts[std::size_t(q)];
     std::vector<std::byte> in(std::size_t(offsets.back()));
     MPI_Allgatherv(out.data(), bytes, MPI_BYTE, in.data(), counts.data(), offsets.data(), MPI_BYTE, comm_);
+    collectives_ += 2;
     const std::size_t rec = sizeof(std::uint32_t) + record_bytes(cols);
     for (int q = 0; q < size_; ++q) {
         if (q == rank_) continue;
@@ -545,7 +601,7 @@ Particles<D> Decomposition<D>::gather(const Particles<D>& p) const {
         std::vector<std::uint32_t> owned;
         for (std::size_t i = 0; i < g.size(); ++i)
             if (!halo[i]) owned.push_back(std::uint32_t(i));
-        std::vector<std::byte> mine;
+        Bytes mine;
         pack(cols, owned, mine);
         const int bytes = mpi_count(mine.size());
         std::vector<int> counts(static_cast<std::size_t>(size_));
@@ -606,7 +662,10 @@ std::vector<std::pair<std::string, double>> Decomposition<D>::figures(const Part
             {"work_imbalance", d.work_imbalance},
             {"rebalances", double(d.rebalances)},
             {"communication_seconds", d.communication_seconds_max},
-            {"communication_share", d.communication_seconds_max / std::max(1e-9, wall_seconds)}};
+            {"communication_share", d.communication_seconds_max / std::max(1e-9, wall_seconds)},
+            {"messages_sent_max", max(double(messages_))},
+            {"bytes_sent_max", max(double(bytes_sent_))},
+            {"reductions", double(collectives_)}};
 }
 
 template class Decomposition<2>;

@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "sphcast/solver/distribution.hpp"
@@ -23,9 +24,24 @@ struct Zoltan_Struct;
 
 namespace sphcast {
 
+// A message buffer kept from step to step: it grows without zeroing, so once it has its size a
+// step's messages cost no allocation (nor the page faults of fresh memory).
+class Bytes {
+public:
+    void clear() { used_ = 0; }
+    std::byte* grow(std::size_t n);  // n more bytes at the end; returns where they start
+    std::byte* data() { return data_.get(); }
+    const std::byte* data() const { return data_.get(); }
+    std::size_t size() const { return used_; }
+
+private:
+    std::unique_ptr<std::byte[]> data_;
+    std::size_t used_ = 0, capacity_ = 0;
+};
+
 struct DecompositionOptions {
     double imbalance = 0.1;     // rebalance above (1 + imbalance) x the mean work
-    double wall_weight = 0.25;  // a wall particle's work against a melt particle's
+    double wall_weight = 0.05;  // a wall particle's work against a melt particle's: most walls lie far from the melt and skip every pass
 };
 
 // Load balance and communication of a run, for summary.json: minimum and maximum over the
@@ -54,6 +70,8 @@ public:
     void sorted(const ParticleGroup& g, const std::vector<std::uint32_t>& order) override;
     void finish_step(Particles<D>& p, std::size_t spawned) override;
     void refresh(ParticleGroup& g, std::initializer_list<const char*> fields) const override;
+    void from_owners(int dim, const std::vector<double>& points, std::vector<double>& values) const override;
+    std::size_t owned(const Particles<D>& p) const override;
     double min(double v) const override { return reduce(v, MPI_MIN); }
     double max(double v) const override { return reduce(v, MPI_MAX); }
     double sum(double v) const override { return reduce(v, MPI_SUM); }
@@ -109,6 +127,9 @@ private:
     std::size_t fluid_ghosts_ = 0, wall_ghosts_ = 0;  // at the last halo build
     double last_imbalance_ = 0;
     mutable double comm_seconds_ = 0;
+    mutable std::size_t messages_ = 0, bytes_sent_ = 0, collectives_ = 0;  // point-to-point sends, their bytes, allreduces
+    mutable std::vector<Bytes> send_bytes_, recv_bytes_;  // per process, reused every step
+    std::vector<char> flags_;                             // per particle, reused every step
 };
 
 }  // namespace sphcast

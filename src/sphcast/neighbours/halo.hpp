@@ -5,6 +5,7 @@
 // neither: Neighbours::halo is null and the grid is laid over the group's own particles.
 #include <cstddef>
 #include <initializer_list>
+#include <vector>
 
 #include "sphcast/core/particle_group.hpp"
 #include "sphcast/core/vec.hpp"
@@ -26,6 +27,10 @@ public:
     // The ghost copies in group g take their owners' current values of these fields; a pass
     // calls it after writing a field that a later pass reads of its neighbours.
     virtual void refresh(ParticleGroup& g, std::initializer_list<const char*> fields) const = 0;
+    // Collective: values[k] becomes what the process owning point k (dim coordinates each in
+    // points) computed there; a model sampling points (pressure probes) is right only there,
+    // where every particle within a support is present.
+    virtual void from_owners(int dim, const std::vector<double>& points, std::vector<double>& values) const = 0;
 };
 
 // Refreshes where there is a halo (a distributed run); nothing in a serial one.

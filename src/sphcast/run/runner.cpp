@@ -119,7 +119,7 @@ public:
             sim.step(next_output_);
             ++steps_here;
             check(guard, sim);
-            particle_steps_ += all(double(sim.particles().size()));
+            particle_steps_ += dist_ ? dist_->sum(double(dist_->owned(sim.particles()))) : double(sim.particles().size());
             if (probe_) {
                 const Simulation<D>& whole = seen(sim);
                 if (is_root_process()) probe_->sample(whole.time(), whole.particles());

@@ -41,6 +41,9 @@ public:
     virtual Particles<D> gather(const Particles<D>& p) const = 0;
     // Collective: load balance and communication figures (for summary.json).
     virtual std::vector<std::pair<std::string, double>> figures(const Particles<D>& p, double wall_seconds) const = 0;
+    // The particles this process computes (the inlet set counted on process 0 only): summed
+    // over the processes, a serial run's count.
+    virtual std::size_t owned(const Particles<D>& p) const = 0;
     // Reductions over the processes.
     virtual double min(double v) const = 0;
     virtual double max(double v) const = 0;
