@@ -191,7 +191,9 @@ TEST(Decomposition, SChannelConservesParticlesAndIsBitIdentical) {
 TEST(Decomposition, RebalanceBoundsTheWorkImbalance) {
     const Case c = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
     sphcast::Setup<2> setup = build_box_setup<2>(c);
-    auto dist = std::make_unique<Decomposition<2>>(MPI_COMM_WORLD);
+    DecompositionOptions counted;
+    counted.measured_cost = false;  // the counts, which do not depend on the machine's load
+    auto dist = std::make_unique<Decomposition<2>>(MPI_COMM_WORLD, counted);
     Decomposition<2>* d = dist.get();
     Simulation<2> sim(solver_config_of(c), std::move(setup.particles), setup.domain, std::nullopt, {}, std::move(dist));
     while (sim.time() < 0.1) sim.step(0.1);  // the column has spread along the tank

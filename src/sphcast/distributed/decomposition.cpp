@@ -202,7 +202,7 @@ double Decomposition<D>::work(const Particles<D>& p) const {
         for (std::size_t i = 0; i < g.size(); ++i) n += !halo[i];
         return double(n);
     };
-    return owned(p.fluid) + options_.wall_weight * owned(p.wall);
+    return cost_scale_ * (owned(p.fluid) + options_.wall_weight * owned(p.wall));
 }
 
 template <int D>
@@ -236,8 +236,8 @@ void Decomposition<D>::partition(const Particles<D>& p, bool all_on_every_proces
             o.id.push_back(id[i]);
         }
     };
-    add(p.fluid, 1.f);
-    add(p.wall, float(options_.wall_weight));
+    add(p.fluid, float(cost_scale_));
+    add(p.wall, float(cost_scale_ * options_.wall_weight));
     Zoltan_Set_Num_Obj_Fn(zz_, object_count, &o);
     Zoltan_Set_Obj_List_Fn(zz_, object_list, &o);
     Zoltan_Set_Num_Geom_Fn(zz_, geometry_dimension, &o);
@@ -410,6 +410,8 @@ void Decomposition<D>::start(Particles<D>& p, real support) {
                          " particles leave a process with none: run on fewer processes (mpirun -np), or refine particles.spacing");
     build_halo(p.wall, wall_halo_, support);
     last_imbalance_ = work_imbalance(p);
+    window_start_ = MPI_Wtime();
+    window_comm_ = comm_seconds_;
 }
 
 template <int D>
@@ -421,17 +423,33 @@ void Decomposition<D>::rebalance(Particles<D>& p, real support) {
     migrate(p.fluid);
     build_halo(p.wall, wall_halo_, support);
     ++rebalances_;
-    steps_since_rebalance_ = 0;
-    last_imbalance_ = work_imbalance(p);
+    if (!options_.measured_cost) last_imbalance_ = work_imbalance(p);
 }
 
 template <int D>
 bool Decomposition<D>::exchange(Particles<D>& p, real support) {
     bool walls_moved = false;
-    // A partition that cannot do better (ties on a cut) is not redone every step.
-    if (size_ > 1 && ++steps_since_rebalance_ >= 20 && work_imbalance(p) > options_.imbalance) {
-        rebalance(p, support);
-        walls_moved = true;
+    if (size_ > 1 && ++steps_since_check_ >= options_.check_steps) {
+        steps_since_check_ = 0;
+        double imbalance = 0;
+        if (options_.measured_cost) {
+            // Each process's seconds outside MPI since the last check: what its particles cost.
+            const double now = MPI_Wtime();
+            const double compute = std::max(1e-9, (now - window_start_) - (comm_seconds_ - window_comm_));
+            const double base = work(p) / cost_scale_, total_compute = sum(compute), total_base = sum(base);
+            imbalance = max(compute) / (total_compute / size_) - 1;
+            last_imbalance_ = imbalance;
+            // A particle here costs this much more than the mean one: it weighs that much more.
+            if (base > 0 && total_base > 0) cost_scale_ = (compute / base) / (total_compute / total_base);
+        } else {
+            imbalance = work_imbalance(p);
+        }
+        if (imbalance > options_.imbalance) {
+            rebalance(p, support);
+            walls_moved = true;
+        }
+        window_start_ = MPI_Wtime();
+        window_comm_ = comm_seconds_;
     }
     migrate(p.fluid);
     build_halo(p.fluid, fluid_halo_, support);

@@ -9,8 +9,9 @@
 // the sort (neighbours/cell_grid.hpp) each owned particle sums its neighbours in the order a
 // serial run does: the results are bit-identical to one process, whatever the split.
 //
-// The partition is weighted by each particle's work (melt 1, walls wall_weight: they run the
-// wall passes only) and redone when the most loaded process exceeds the mean by `imbalance`.
+// The partition is weighted by each particle's work (melt 1, walls wall_weight: most lie far
+// from the melt and skip every pass), scaled on each process by what its particles were
+// measured to cost, and redone when the busiest process exceeds the mean by `imbalance`.
 #include <mpi.h>
 
 #include <cstddef>
@@ -41,6 +42,11 @@ private:
 
 struct DecompositionOptions {
     double imbalance = 0.1;     // rebalance above (1 + imbalance) x the mean work
+    int check_steps = 20;       // steps between two looks at the balance
+    // Work as measured: each process's seconds outside MPI per particle scale its particles'
+    // weights (so melt by the walls, or walls by the melt, weigh what they cost). Off: the
+    // counts alone, melt 1 and walls wall_weight.
+    bool measured_cost = true;
     double wall_weight = 0.05;  // a wall particle's work against a melt particle's: most walls lie far from the melt and skip every pass
 };
 
@@ -50,7 +56,7 @@ struct DecompositionFigures {
     int processes = 1;
     std::size_t fluid_min = 0, fluid_max = 0;  // owned melt particles
     std::size_t halo_min = 0, halo_max = 0;    // ghost copies (melt and walls)
-    double work_imbalance = 0;                 // max / mean work - 1 after the last partition
+    double work_imbalance = 0;                 // busiest over mean seconds outside MPI - 1, at the last look (counted work if not measured)
     std::size_t rebalances = 0;
     double communication_seconds_max = 0;      // time in MPI calls, the busiest process
 };
@@ -81,7 +87,8 @@ public:
     MPI_Comm comm() const { return comm_; }
     // The process whose box holds x.
     int owner(const Vec<D>& x) const;
-    // Max over mean of the work (melt + wall_weight x walls) the processes own now, minus 1.
+    // Max over mean of the work (melt + wall_weight x walls, scaled by the measured cost) the
+    // processes own now, minus 1.
     double work_imbalance(const Particles<D>& p) const;
     // Collective: the figures of the run so far.
     DecompositionFigures balance(const Particles<D>& p) const;
@@ -123,7 +130,10 @@ private:
     std::vector<double> box_lo_, box_hi_;  // this process's RCB box
     GroupHalo fluid_halo_, wall_halo_;
     CellLattice<D> wall_lattice_{};
-    std::size_t rebalances_ = 0, steps_since_rebalance_ = 0;
+    std::size_t rebalances_ = 0;
+    int steps_since_check_ = 0;
+    double cost_scale_ = 1;                       // this process's cost per unit of counted work, over the mean
+    double window_start_ = 0, window_comm_ = 0;  // wall clock and MPI seconds at the last check
     std::size_t fluid_ghosts_ = 0, wall_ghosts_ = 0;  // at the last halo build
     double last_imbalance_ = 0;
     mutable double comm_seconds_ = 0;
