@@ -117,6 +117,16 @@ Comparison compare(const Case& c, int steps, SetUp how, DecompositionFigures* fi
     return r;
 }
 
+// On rank 0: the distributed run holds the serial run's particles, no more and no fewer, in
+// the same state, after every step.
+void expect_same(const Comparison& r, std::size_t at_least) {
+    EXPECT_GT(r.serial, at_least);
+    EXPECT_EQ(r.distributed, r.serial);
+    EXPECT_TRUE(r.ids_unique);
+    EXPECT_EQ(r.steps_with_other_count, 0u);
+    EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
+}
+
 std::string root(const std::string& file) { return std::string(SPHCAST_SOURCE_DIR) + "/" + file; }
 
 }  // namespace
@@ -128,11 +138,7 @@ TEST(Decomposition, DamBreak2dIsBitIdenticalToOneProcess) {
     DecompositionFigures fig;
     const Comparison r = compare<2>(c, 70, SetUp::box, &fig);
     if (rank() != 0) return;
-    EXPECT_GT(r.serial, 500u);
-    EXPECT_EQ(r.distributed, r.serial);
-    EXPECT_TRUE(r.ids_unique);
-    EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
-    EXPECT_EQ(r.steps_with_other_count, 0u);
+    expect_same(r, 500u);
     if (processes() > 1) { EXPECT_GT(fig.halo_max, 0u); }
 }
 
@@ -141,11 +147,7 @@ TEST(Decomposition, Hydrostatic3dIsBitIdenticalToOneProcess) {
     const Case c = read_case(root("cases/hydrostatic_3d.yaml"), {"particles.spacing=0.005"});
     const Comparison r = compare<3>(c, 40, SetUp::box);
     if (rank() != 0) return;
-    EXPECT_GT(r.serial, 500u);
-    EXPECT_EQ(r.distributed, r.serial);
-    EXPECT_TRUE(r.ids_unique);
-    EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
-    EXPECT_EQ(r.steps_with_other_count, 0u);
+    expect_same(r, 500u);
 }
 
 // A channel fed by the inlet and emptied through an outlet: new rows are made on the process
@@ -167,11 +169,7 @@ inlet: {shape: segment, centre: [0, 0.005], normal: [1, 0], width: 0.0095, veloc
 )", "channel.yaml");
     const Comparison r = compare<2>(c, 400, SetUp::box_with_inlet);
     if (rank() != 0) return;
-    EXPECT_GT(r.serial, 200u);
-    EXPECT_EQ(r.distributed, r.serial);
-    EXPECT_TRUE(r.ids_unique);
-    EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
-    EXPECT_EQ(r.steps_with_other_count, 0u);
+    expect_same(r, 200u);
 }
 
 // The S-channel (dp = 2 mm) through its gate for 2 500 steps (13 ms, past the first bend): the
@@ -180,11 +178,7 @@ TEST(Decomposition, SChannelConservesParticlesAndIsBitIdentical) {
     const Case c = read_case(root("cases/s_channel_2d.yaml"), {"particles.spacing=0.002"});
     const Comparison r = compare<2>(c, 2500, SetUp::die);
     if (rank() != 0) return;
-    EXPECT_GT(r.serial, 300u);
-    EXPECT_EQ(r.distributed, r.serial);
-    EXPECT_TRUE(r.ids_unique);
-    EXPECT_EQ(r.steps_with_other_count, 0u);
-    EXPECT_EQ(r.differing, 0u) << "of " << r.serial << " particles";
+    expect_same(r, 300u);
 }
 
 // After a rebalance no process holds more than 1.1 x the mean work.

@@ -293,8 +293,8 @@ std::vector<CaseKey> make_table() {
         {.path = "run.threads", .type = integer, .default_yaml = "0", .min = at_least(0),
          .doc = "Worker threads; 0 uses all cores.", .field = SPHCAST_FIELD(c.threads)},
         {.path = "run.rebalance_imbalance", .type = number, .default_yaml = "0.1", .min = at_least(0),
-         .doc = "Under mpirun: the processes are repartitioned (Zoltan RCB) when the most loaded one holds more "
-                "than (1 + this) times the mean work (melt particles, walls at a twentieth: most lie far from the melt and skip every pass).",
+         .doc = "Under mpirun: the processes are repartitioned (Zoltan RCB) when the busiest one spends more "
+                "than (1 + this) times the mean time outside MPI (looked at every 20 steps).",
          .field = SPHCAST_FIELD(c.rebalance_imbalance)},
 
         {.path = "validation.type", .type = choice, .default_yaml = "none",
