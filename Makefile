@@ -11,7 +11,7 @@ SANITIZE_BUILD ?= build-sanitize
 SANITIZE_FILTER ?= -Validation*:HydrostaticWalls*:PressureProbes*:SChannel*:InletChannel*:Fill3D*:Soak*:ProgressCli*
 FUZZ_SECONDS ?= 60
 
-.PHONY: deps build demo test sanitize fuzz bench bench-peer clean
+.PHONY: deps build demo test sanitize fuzz bench bench-mpi bench-peer clean
 
 deps:
 	./scripts/install-deps.sh
@@ -43,6 +43,11 @@ fuzz: build
 
 bench: build
 	$(BUILD)/sphcast_bench --benchmark_counters_tabular=true
+
+# The 3D dam break at 1.3 M particles on 1 process (1 and 2 threads) and on 2 and 4 processes
+# under mpirun: particle-steps per second, ghost fraction, time in MPI (not in CI).
+bench-mpi: build
+	./bench/mpi/scaling.py --sphcast $(BUILD)/sphcast
 
 # Side by side with DualSPHysics on its own dam break (not in CI): PEER is the folder that
 # ../shared/peer-bench/build_dualsphysics.sh made from a fetched copy of the peer.

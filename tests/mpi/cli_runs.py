@@ -3,7 +3,8 @@
 paper's last snapshot time: the fill fraction at the paper's four times within 0.5 % of the
 cavity, the melt's mass and count exact, the same pictures, fill map and voids table on 2 and
 4 processes; a checkpoint written on 2 processes resumes on 2 (and on 4) to the uninterrupted
-run's results; the jet's pressure probe reads the same on 2 processes; too many processes for
+run's results; the jet's pressure probe and the validation figures of the 2D dam break and the 3D hydrostatic
+tank are the same on 2 processes; too many processes for
 a case is refused with a message.
 
 usage: cli_runs.py SPHCAST MPIEXEC SOURCE_DIR"""
@@ -95,6 +96,22 @@ with tempfile.TemporaryDirectory() as tmp:
         last = sorted((dirs[2] / "particles").glob("*.vtu"))[-1].name
         if resume_np == 2:
             same_bytes(dirs[2] / "particles", cp / "particles", last)
+
+    # The validation figures of the 2D dam break (a / dp = 20) and the 3D hydrostatic tank
+    # (H / dp = 10) on 2 processes are one process's.
+    for name, spacing, prefix in (("dam_break_2d", "0.0028575", "dam_break_"), ("hydrostatic_3d", "0.005", "hydrostatic_")):
+        args = [str(source / "cases" / f"{name}.yaml"), "--set", f"particles.spacing={spacing}", "--threads", "1",
+                "--overwrite"]
+        for n in (1, 2):
+            run(n if n > 1 else 0, ["run"] + args[:1] + ["--out", str(tmp / f"{name}{n}")] + args[1:])
+        one, two = summary_of(tmp / f"{name}1"), summary_of(tmp / f"{name}2")
+        figures = [k for k in one if k.startswith(prefix)]
+        if len(figures) < 2:
+            failures.append(f"{name} reported only {figures}")
+        for k in figures:
+            if two.get(k) != one[k]:
+                failures.append(f"{name} on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
+        print(f"{name} on 2 processes: " + ", ".join(f"{k} {two.get(k):.4g}" for k in figures[:4]) + ": as on one process")
 
     # Pressure probes read where their point's owner computed them: probes.csv as on one process.
     jet = [str(source / "cases" / "jet_impingement_2d.yaml"), "--set", "time.end=0.008", "--set",
