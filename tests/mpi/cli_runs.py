@@ -108,10 +108,12 @@ with tempfile.TemporaryDirectory() as tmp:
         figures = [k for k in one if k.startswith(prefix)]
         if len(figures) < 2:
             failures.append(f"{name} reported only {figures}")
+        # The particles are bit-identical; a figure that sums over them (a fit) meets them in id
+        # order on process 0 and in cell order on one process, so it may differ in the last bits.
         for k in figures:
-            if two.get(k) != one[k]:
+            if two.get(k) is None or abs(two[k] - one[k]) > 1e-9 * max(1.0, abs(one[k])):
                 failures.append(f"{name} on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
-        print(f"{name} on 2 processes: " + ", ".join(f"{k} {two.get(k):.4g}" for k in figures[:4]) + ": as on one process")
+        print(f"{name} on 2 processes: " + ", ".join(f"{k} {two.get(k):.6g}" for k in figures[:4]) + ": as on one process (1e-9)")
 
     # Pressure probes read where their point's owner computed them: probes.csv as on one process.
     jet = [str(source / "cases" / "jet_impingement_2d.yaml"), "--set", "time.end=0.008", "--set",
