@@ -236,6 +236,20 @@ TEST(RestartCli, StoppedAndResumedRunMatchesUninterrupted) {
     EXPECT_EQ(shell(bin + " resume " + (dir.path() / "nowhere").string() + " --quiet 2>/dev/null"), 2);
 }
 
+// A die run stopped between the snapshot sheet's panels: the panels drawn before the stop come
+// from the checkpoint's copies of the particles, pressures included (they once came back zero).
+TEST(RestartCli, ResumedDieRunDrawsTheSameSnapshotSheet) {
+    TempDir dir;
+    const std::string bin = SPHCAST_BINARY, c = std::string(SPHCAST_SOURCE_DIR) + "/cases/s_channel_2d.yaml";
+    const std::string set = " --quiet --threads 1 --set particles.spacing=0.002 --set time.end=0.05364 --out ";
+    const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
+    ASSERT_EQ(shell(bin + " run " + c + set + whole.string()), 0);
+    ASSERT_EQ(shell(bin + " run " + c + set + parts.string() + " --stop-after-steps 3500 2> /dev/null"), 0);
+    ASSERT_EQ(shell(bin + " resume " + parts.string() + " --quiet"), 0);
+    for (const char* f : {"snapshots.png", "series.csv", "fill.vti", "voids.csv"})
+        EXPECT_TRUE(read_bytes(whole / f) == read_bytes(parts / f)) << f << " differs";
+}
+
 TEST(RestartCli, SigintWritesCheckpointAndExits130) {
     TempDir dir;
     const fs::path yaml = dir.path() / "channel.yaml";
