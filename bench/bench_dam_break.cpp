@@ -54,9 +54,9 @@ void run_steps(benchmark::State& state, const Case& c, int threads) {
     state.counters["seconds_per_simulated_second"] = wall / (sim.time() - t0);
     state.counters["bytes_per_particle"] = double(sim.bytes()) / n;
     // What `sphcast check` estimates (fields, neighbour search, per-step scratch) against the peak.
-    const ParticleBytes per = bytes_per_particle(sim.particles());
     const auto& p = sim.particles();
-    state.counters["estimated_bytes_per_particle"] = (double(p.fluid.size() + p.inlet.size()) * per.fluid + double(p.wall.size()) * per.wall) / n;
+    const ParticleEstimate estimate{double(p.fluid.size() + p.inlet.size()), double(p.wall.size()), bytes_per_particle(p)};
+    state.counters["estimated_bytes_per_particle"] = estimate.bytes() / n;
     if (peak_resets) state.counters["peak_bytes_per_particle"] = (double(peak_resident_bytes()) - before) / n;
     state.counters["threads"] = threads;
 }

@@ -130,10 +130,10 @@ void print_check(const sphcast::Case& c) {
     // per-step scratch, with the cavity full of melt where the case fills one.
     const sphcast::ParticleBytes per = sphcast::bytes_per_particle(s.particles);
     const double full = s.cavity ? std::max(double(s.particles.fluid.size()), s.cavity->measure / std::pow(c.spacing, D)) : double(s.particles.fluid.size());
-    const double fluid = full + double(s.particles.inlet.size()), wall = double(s.particles.wall.size());
-    const double bytes = fluid * per.fluid + wall * per.wall;
+    const sphcast::ParticleEstimate estimate{full + double(s.particles.inlet.size()), double(s.particles.wall.size()), per};
     std::printf("memory: about %.1f MiB for %.0f particles%s (%.0f bytes per fluid particle, %.0f per wall particle)\n",
-                bytes / 1048576.0, fluid + wall, s.cavity ? " with the cavity full" : "", per.fluid, per.wall);
+                estimate.bytes() / 1048576.0, estimate.fluid + estimate.wall, s.cavity ? " with the cavity full" : "", per.fluid,
+                per.wall);
 }
 
 int run_study(const Args& a, const sphcast::Case& c) {

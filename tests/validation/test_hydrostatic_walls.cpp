@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sphcast/analysis/hydrostatic.hpp"
 #include "sphcast/case/reader.hpp"
 #include "sphcast/setup/box_setup.hpp"
 #include "sphcast/setup/solver_config.hpp"
@@ -38,8 +39,6 @@ WallErrors hydrostatic_errors_at_the_walls(const std::string& name) {
     const WallBoxSpec& tank = c.wall_boxes.at(0);
     const double dp = c.spacing, g = c.gravity_magnitude(), rho0 = c.density;
     const int up = D - 1;  // gravity along -y (2D) or -z (3D)
-    double area = 1;
-    for (int a = 0; a < D - 1; ++a) area *= tank.max[a] - tank.min[a] - dp;
     std::map<std::uint32_t, double> sum;  // by particle id: the cell sort reorders the arrays
     std::map<std::uint32_t, double> height;
     std::map<std::uint32_t, std::array<double, 2>> across;  // the horizontal coordinates
@@ -57,10 +56,7 @@ WallErrors hydrostatic_errors_at_the_walls(const std::string& name) {
             for (int a = 0; a < D - 1; ++a) across[id[i]][a] = x.c[a][i];
         }
     }
-    double volume = 0;
-    const float* mass = sim.particles().fluid.scalar_data("mass");
-    for (std::size_t i = 0; i < sim.particles().fluid.size(); ++i) volume += mass[i] / rho0;
-    const double H = volume / area, surface = 0.5 * dp + H;
+    const double H = column_height<D>(sim.particles().fluid, rho0, tank, dp), surface = 0.5 * dp + H;
     WallErrors e;
     double interior = 0;
     std::size_t interior_count = 0;

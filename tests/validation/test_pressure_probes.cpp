@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sphcast/analysis/hydrostatic.hpp"
 #include "sphcast/analysis/pressure_probe.hpp"
 #include "sphcast/case/reader.hpp"
 #include "sphcast/setup/box_setup.hpp"
@@ -45,10 +46,7 @@ TEST(PressureProbes, HydrostaticTankReadsRhoGDepth) {
     points.push_back({real(dp), real(0.03)});  // the column next to the left wall
     const ProbedRun r = probed_run("hydrostatic_2d", points);
     const double rho0 = r.c.density, g = r.c.gravity_magnitude();
-    double mass = 0;
-    const float* m = r.sim->particles().fluid.scalar_data("mass");
-    for (std::size_t i = 0; i < r.sim->particles().fluid.size(); ++i) mass += m[i];
-    const double H = mass / rho0 / (W - dp), surface = 0.5 * dp + H;
+    const double H = column_height<2>(r.sim->particles().fluid, rho0, r.c.wall_boxes.at(0), dp), surface = 0.5 * dp + H;
     const auto& rows = r.probes->rows();
     for (std::size_t k = 0; k < points.size(); ++k) {
         double sum = 0;

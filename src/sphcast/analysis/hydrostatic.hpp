@@ -17,6 +17,17 @@ struct LineFit {
 // Throws InputError on mismatched sizes, fewer than 2 points or all x equal.
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
+// The height of a column at rest in a box tank, from its mass: the fluid rows between the side
+// walls (on the tank box's faces) fill (extent - dp) of each horizontal axis.
+template <int D, class Box>
+double column_height(const ParticleGroup& fluid, double rho0, const Box& tank, double dp) {
+    double area = 1, volume = 0;
+    for (int a = 0; a < D - 1; ++a) area *= tank.max[a] - tank.min[a] - dp;
+    const float* mass = fluid.scalar_data("mass");
+    for (std::size_t i = 0; i < fluid.size(); ++i) volume += mass[i] / rho0;
+    return volume / area;
+}
+
 template <int D>
 struct FieldStats {
     double max_speed;

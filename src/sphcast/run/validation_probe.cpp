@@ -67,14 +67,8 @@ private:
         for (double x : v) s += x;
         return s / double(v.size());
     }
-    // Height of the column from its mass: fluid rows between the side walls fill
-    // (extent - dp) of each horizontal axis.
     double column_height(const Particles<D>& p) const {
-        double area = 1, volume = 0;
-        for (int a = 0; a < D - 1; ++a) area *= (tank_.max[a] - tank_.min[a] - c_.spacing);
-        const float* mass = p.fluid.scalar_data("mass");
-        for (std::size_t i = 0; i < p.fluid.size(); ++i) volume += mass[i] / c_.density;
-        return volume / area;
+        return sphcast::column_height<D>(p.fluid, c_.density, tank_, c_.spacing);
     }
 
     const Case& c_;
