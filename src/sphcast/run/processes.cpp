@@ -3,16 +3,29 @@
 #ifdef SPHCAST_MPI
 #include <mpi.h>
 
+#include <cstdlib>
+
 #include "sphcast/distributed/decomposition.hpp"
 #endif
 
 namespace sphcast {
 
 #ifdef SPHCAST_MPI
+namespace {
+// Whether a launcher (Open MPI's mpirun, or a PMI/PMIx one such as srun or MPICH's) started this
+// process: only then is MPI started, so a plain run neither pays for MPI's start-up nor depends
+// on it.
+bool launched_by_mpirun() {
+    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"})
+        if (std::getenv(v)) return true;
+    return false;
+}
+}  // namespace
+
 Processes::Processes(int& argc, char**& argv) {
     int started = 0;
     MPI_Initialized(&started);
-    if (!started) MPI_Init(&argc, &argv);
+    if (!started && launched_by_mpirun()) MPI_Init(&argc, &argv);
 }
 Processes::~Processes() {
     int started = 0, ended = 0;

@@ -9,8 +9,8 @@
 
 namespace sphcast {
 
-// Starts MPI where the build has it (a program run without mpirun is one process) and ends
-// it when the program ends.
+// Starts MPI where the build has it and mpirun (or another launcher) started the program, and
+// ends it when the program ends; a program run without a launcher is one process, without MPI.
 class Processes {
 public:
     Processes(int& argc, char**& argv);
