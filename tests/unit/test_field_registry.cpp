@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -63,7 +64,7 @@ public:
 
     void declare_fields(Particles<2>& p) const override { p.fluid.declare_integrated("tracer", 1, "tracer_rate", true); }
 
-    void rates(Particles<2>& p, const Neighbours<2>& n, double) override {
+    double rates(Particles<2>& p, const Neighbours<2>& n, double) override {
         ParticleGroup& f = p.fluid;
         TracerView v{vector_field<2>(f, "position"), f.scalar("tracer"), f.scalar("mass"), f.scalar("density")};
         const ScalarRef rate = f.scalar("tracer_rate");
@@ -73,6 +74,7 @@ public:
             gather(s, i, v.position[i], kernel_, fluid, term_);
             rate[i] = total(s.rate);
         });
+        return std::numeric_limits<double>::infinity();
     }
 
 private:

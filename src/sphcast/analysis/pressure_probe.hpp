@@ -35,7 +35,7 @@ public:
 
     void declare_fields(Particles<D>&) const override {}
 
-    void rates(Particles<D>& p, const Neighbours<D>& n, double time) override {
+    double rates(Particles<D>& p, const Neighbours<D>& n, double time) override {
         std::vector<double> values;
         for (const Vec<D>& x : points_) values.push_back(probe_pressure<D>(p.fluid, n.fluid, kernel_, x));
         if (n.halo) {
@@ -47,6 +47,7 @@ public:
         std::vector<double> row{time};
         row.insert(row.end(), values.begin(), values.end());
         rows_.push_back(std::move(row));
+        return std::numeric_limits<double>::infinity();
     }
 
     // One row per step: its time, then each probe's pressure [Pa].

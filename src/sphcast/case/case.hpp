@@ -93,6 +93,23 @@ struct ValidationSpec {
     bool operator==(const ValidationSpec&) const = default;
 };
 
+// Heat transfer and solidification: the melt's and the die's thermal properties [degC, SI].
+// Defaults: an A380-type aluminium melt in an H13-type steel die (docs/case-format.md).
+struct ThermalSpec {
+    bool enabled = false;
+    double liquidus = 595, solidus = 540;       // degC
+    double latent_heat = 389e3;                 // J/kg
+    double specific_heat = 1080;                // J/(kg K)
+    double conductivity = 95;                   // W/(m K)
+    double pour_temperature = 680;              // degC
+    double die_temperature = 200;               // degC
+    double die_density = 7800;                  // kg/m^3
+    double die_specific_heat = 460;             // J/(kg K)
+    double die_conductivity = 28;               // W/(m K)
+    double heat_transfer_coefficient = 0;       // W/(m^2 K); > 0: the die held at its temperature
+    bool operator==(const ThermalSpec&) const = default;
+};
+
 struct Case {
     std::string name = "case";
     std::string source_file;  // where it was read from (for messages)
@@ -170,6 +187,7 @@ struct Case {
     double rebalance_imbalance = 0.1;  // on several processes: repartition above (1 + this) x the mean work
 
     ValidationSpec validation;
+    ThermalSpec thermal;
 
     bool operator==(const Case&) const = default;  // e.g. a case_to_yaml round trip
 

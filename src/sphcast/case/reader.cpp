@@ -526,11 +526,36 @@ private:
         check_boxes("geometry.outlets", case_.outlets);
         check_inlet();
         check_geometry_file();
+        check_thermal();
         if (case_.validation.type == "stagnation" && (case_.probes.empty() || !case_.inlet.active()))
             fail(where_given("validation.type"), "validation.type",
                  "'stagnation' compares the first of output.probes with the inlet jet's stagnation pressure, but the case has " +
                      std::string(case_.probes.empty() ? "no output.probes" : "no inlet"),
                  "Add a probe at the stagnation point (output.probes: [{at: [...]}]) and an inlet, or choose another validation.type.");
+    }
+
+    // Thermal keys mean something only with thermal.enabled; a held die has no properties of its own.
+    void check_thermal() const {
+        const ThermalSpec& t = case_.thermal;
+        for (const auto& [path, given] : given_) {
+            if (!key_ignored(case_, path)) continue;
+            if (!t.enabled)
+                fail(given.where, path, "is given, but thermal.enabled is false, so it would be ignored",
+                     "Set 'thermal.enabled: true' to simulate heat transfer, or remove the thermal keys.");
+            fail(given.where, path,
+                 "is given together with thermal.die.heat_transfer_coefficient, which holds the die at its "
+                 "temperature (it does not conduct)",
+                 "Remove the die's properties to keep the interface coefficient, or set "
+                 "heat_transfer_coefficient to 0 for a conducting die.");
+        }
+        if (!t.enabled && case_.picture_field == "temperature")
+            fail(where_given("output.picture_field"), "output.picture_field",
+                 "'temperature' needs heat transfer, but thermal.enabled is false",
+                 "Set 'thermal.enabled: true', or colour by pressure or speed.");
+        if (t.enabled && t.solidus > t.liquidus)
+            fail(where_given("thermal.melt.solidus"), "thermal.melt.solidus",
+                 "is above thermal.melt.liquidus (" + format_number(t.solidus) + " > " + format_number(t.liquidus) + ")",
+                 "The solidus is the lower end of the freezing range: give solidus <= liquidus.");
     }
 
     // The drawing's format must suit the dimension: DXF outlines in 2D, CAD solids in 3D.
@@ -685,7 +710,7 @@ public:
         Case c = resolved;  // the schema's field accessors take a mutable Case
         out_ << YAML::BeginMap;
         for (const auto& key : case_keys()) {
-            if (is_item_key(key)) continue;
+            if (is_item_key(key) || key_ignored(c, key.path)) continue;
             enter_sections(sections_of(key.path));
             out_ << YAML::Key << std::string(leaf_name(key.path)) << YAML::Value;
             emit(key, c, 0);

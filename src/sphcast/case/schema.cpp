@@ -270,7 +270,8 @@ std::vector<CaseKey> make_table() {
         {.path = "output.png", .type = boolean, .default_yaml = "true",
          .doc = "Write PNG pictures (2D cases with a geometry file).", .field = SPHCAST_FIELD(c.write_png)},
         {.path = "output.picture_field", .type = choice, .default_yaml = "pressure",
-         .choices = {"pressure", "speed"}, .doc = "What colours the particles in the pictures.",
+         .choices = {"pressure", "speed", "temperature"},
+         .doc = "What colours the particles in the pictures (temperature: with thermal.enabled).",
          .field = SPHCAST_FIELD(c.picture_field)},
         {.path = "output.picture_width", .type = integer, .default_yaml = "1200", .min = at_least(200),
          .max = at_most(8000), .doc = "Picture width in pixels.", .field = SPHCAST_FIELD(c.picture_width)},
@@ -296,6 +297,44 @@ std::vector<CaseKey> make_table() {
          .doc = "Under mpirun: the processes are repartitioned (Zoltan RCB) when the busiest one spends more "
                 "than (1 + this) times the mean time outside MPI (looked at every 20 steps).",
          .field = SPHCAST_FIELD(c.rebalance_imbalance)},
+
+        {.path = "thermal.enabled", .type = boolean, .default_yaml = "false",
+         .doc = "Heat transfer and solidification: the melt carries its enthalpy and conducts (Cleary & Monaghan "
+                "1999), the die conducts or is held behind an interface coefficient; the other thermal keys "
+                "need this on.",
+         .field = SPHCAST_FIELD(c.thermal.enabled)},
+        {.path = "thermal.melt.liquidus", .type = number, .default_yaml = "595", .unit = "degC",
+         .doc = "Liquidus: above it the melt is all liquid (A380: 595).", .field = SPHCAST_FIELD(c.thermal.liquidus)},
+        {.path = "thermal.melt.solidus", .type = number, .default_yaml = "540", .unit = "degC",
+         .doc = "Solidus, at most the liquidus; the liquid fraction is linear between them (A380: 540).",
+         .field = SPHCAST_FIELD(c.thermal.solidus)},
+        {.path = "thermal.melt.latent_heat", .type = number, .default_yaml = "389e3", .min = at_least(0),
+         .unit = "J/kg", .doc = "Latent heat of fusion, released between liquidus and solidus.",
+         .field = SPHCAST_FIELD(c.thermal.latent_heat)},
+        {.path = "thermal.melt.specific_heat", .type = number, .default_yaml = "1080", .min = above(0),
+         .unit = "J/(kg K)", .doc = "Specific heat c_p of the melt, solid and liquid alike.",
+         .field = SPHCAST_FIELD(c.thermal.specific_heat)},
+        {.path = "thermal.melt.conductivity", .type = number, .default_yaml = "95", .min = above(0),
+         .unit = "W/(m K)", .doc = "Thermal conductivity of the melt.", .field = SPHCAST_FIELD(c.thermal.conductivity)},
+        {.path = "thermal.melt.pour_temperature", .type = number, .default_yaml = "680", .unit = "degC",
+         .doc = "Temperature of the melt at the start and as the inlet delivers it.",
+         .field = SPHCAST_FIELD(c.thermal.pour_temperature)},
+        {.path = "thermal.die.temperature", .type = number, .default_yaml = "200", .unit = "degC",
+         .doc = "The die's initial temperature (held there with a heat_transfer_coefficient).",
+         .field = SPHCAST_FIELD(c.thermal.die_temperature)},
+        {.path = "thermal.die.density", .type = number, .default_yaml = "7800", .min = above(0), .unit = "kg/m^3",
+         .doc = "Density of the conducting die (H13 steel: 7800).", .field = SPHCAST_FIELD(c.thermal.die_density)},
+        {.path = "thermal.die.specific_heat", .type = number, .default_yaml = "460", .min = above(0),
+         .unit = "J/(kg K)", .doc = "Specific heat of the conducting die.",
+         .field = SPHCAST_FIELD(c.thermal.die_specific_heat)},
+        {.path = "thermal.die.conductivity", .type = number, .default_yaml = "28", .min = above(0), .unit = "W/(m K)",
+         .doc = "Thermal conductivity of the conducting die.", .field = SPHCAST_FIELD(c.thermal.die_conductivity)},
+        {.path = "thermal.die.heat_transfer_coefficient", .type = number, .default_yaml = "0", .min = at_least(0),
+         .unit = "W/(m^2 K)",
+         .doc = "0: the die's wall particles conduct with the properties above. Above 0: the die is held at "
+                "thermal.die.temperature and the melt loses h_c (T - T_die) per unit of contact area (then "
+                "give no other die property).",
+         .field = SPHCAST_FIELD(c.thermal.heat_transfer_coefficient)},
 
         {.path = "validation.type", .type = choice, .default_yaml = "none",
          .choices = {"none", "hydrostatic", "dam_break", "poiseuille", "stagnation"},
@@ -428,6 +467,13 @@ bool in_range(const CaseKey& key, double value) {
     const bool hi_ok = !key.max || (key.max->inclusive ? value <= key.max->value
                                                        : value < key.max->value);
     return lo_ok && hi_ok && !std::isnan(value);
+}
+
+bool key_ignored(const Case& c, std::string_view path) {
+    if (!path.starts_with("thermal.") || path == "thermal.enabled") return false;
+    if (!c.thermal.enabled) return true;
+    return c.thermal.heat_transfer_coefficient > 0 &&
+           (path == "thermal.die.density" || path == "thermal.die.specific_heat" || path == "thermal.die.conductivity");
 }
 
 std::string format_number(double value) {

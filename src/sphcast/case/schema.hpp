@@ -74,6 +74,11 @@ std::string_view example_for(const CaseKey& key);  // example, else the 2D defau
 std::string describe_range(const CaseKey& key);    // "> 0", "[1, 3]"; empty when unbounded
 bool in_range(const CaseKey& key, double value);    // false for NaN
 
+// Keys whose value another key makes meaningless: the thermal keys while thermal.enabled is
+// false, the die's properties while the die is held behind a heat_transfer_coefficient. The
+// reader refuses them when given; case_to_yaml leaves them out.
+bool key_ignored(const Case& c, std::string_view path);
+
 // The shortest text that reads back as the same double.
 std::string format_number(double value);
 

@@ -10,7 +10,8 @@ namespace sphcast {
 PictureField picture_field_of(const std::string& name) {
     if (name == "pressure") return PictureField::pressure;
     if (name == "speed") return PictureField::speed;
-    throw std::invalid_argument("picture field '" + name + "' is not pressure or speed");
+    if (name == "temperature") return PictureField::temperature;
+    throw std::invalid_argument("picture field '" + name + "' is not pressure, speed or temperature");
 }
 
 namespace {
@@ -19,6 +20,11 @@ namespace {
 template <int D>
 std::vector<double> field_values(const ParticleGroup& fluid, PictureField field) {
     std::vector<double> v(fluid.size());
+    if (field == PictureField::temperature) {
+        const float* t = fluid.scalar_data("temperature");
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = t[i];
+        return v;
+    }
     const float* pressure = fluid.scalar_data("pressure");
     for (std::size_t i = 0; i < v.size(); ++i)
         v[i] = field == PictureField::pressure ? 1e-3 * pressure[i] : double(norm(vector_at<D>(fluid, "velocity", i)));
@@ -36,7 +42,14 @@ std::vector<std::size_t> by_id(const ParticleGroup& g) {
     return order;
 }
 
-const char* field_label(PictureField field) { return field == PictureField::pressure ? "pressure [kPa]" : "speed [m/s]"; }
+const char* field_label(PictureField field) {
+    switch (field) {
+        case PictureField::pressure: return "pressure [kPa]";
+        case PictureField::speed: return "speed [m/s]";
+        case PictureField::temperature: return "temperature [degC]";
+    }
+    return "";
+}
 
 template <int D>
 Vec<D, double> as_double(const Vec<D>& x) {

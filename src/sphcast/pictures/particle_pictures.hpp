@@ -11,9 +11,9 @@
 
 namespace sphcast {
 
-enum class PictureField { pressure, speed };
+enum class PictureField { pressure, speed, temperature };
 
-PictureField picture_field_of(const std::string& name);  // "pressure" | "speed"
+PictureField picture_field_of(const std::string& name);  // "pressure" | "speed" | "temperature"
 
 // Fluid particles coloured by the field, wall particles grey, the die outlines on top; in
 // 3D seen along view.direction.

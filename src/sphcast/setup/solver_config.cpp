@@ -29,6 +29,16 @@ SolverConfig solver_config_of(const Case& c) {
     s.time_step = {c.cfl_factor, c.force_factor, c.viscous_factor, c.max_dt};
     for (const BoxSpec& b : c.outlets) s.outlets.push_back({b.min, b.max});
     s.start_time = c.start_time;
+    const ThermalSpec& t = c.thermal;
+    s.thermal.enabled = t.enabled;
+    s.thermal.melt = {t.specific_heat, t.solidus, t.liquidus, t.latent_heat};
+    s.thermal.melt_conductivity = t.conductivity;
+    s.thermal.pour_temperature = t.pour_temperature;
+    s.thermal.die_temperature = t.die_temperature;
+    s.thermal.die_density = t.die_density;
+    s.thermal.die_specific_heat = t.die_specific_heat;
+    s.thermal.die_conductivity = t.die_conductivity;
+    s.thermal.heat_transfer_coefficient = t.heat_transfer_coefficient;
     return s;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sphcast/integrate/time_step.hpp"
+#include "sphcast/physics/enthalpy.hpp"
 #include "sphcast/physics/lennard_jones.hpp"
 
 namespace sphcast {
@@ -23,6 +24,21 @@ enum class FluxChoice { paper, riemann };
 
 struct OutletBox {
     std::array<double, 3> min{}, max{};
+};
+
+// Heat transfer and solidification (solver/heat_transfer.hpp): the melt's and the die's
+// properties. Temperatures in the case's unit (degC or K, alike throughout).
+struct ThermalConfig {
+    bool enabled = false;
+    PhaseChange melt;                  // c_p, solidus, liquidus, latent heat
+    double melt_conductivity = 0;      // [W/(m K)]
+    double pour_temperature = 0;       // the melt at the start and from the inlet
+    double die_temperature = 0;        // the die at the start (held there with an interface coefficient)
+    double die_density = 0;            // [kg/m^3]
+    double die_specific_heat = 0;      // [J/(kg K)]
+    double die_conductivity = 0;       // [W/(m K)]
+    double heat_transfer_coefficient = 0;  // h_c [W/(m^2 K)]; > 0: the die is held, not conducting
+    bool conducting_die() const { return heat_transfer_coefficient <= 0; }
 };
 
 struct SolverConfig {
@@ -48,6 +64,7 @@ struct SolverConfig {
     TimeStepFactors time_step;     // Eq. 15
     std::vector<OutletBox> outlets;  // fluid entering one leaves the run
     double start_time = 0;
+    ThermalConfig thermal;
 
     double kinematic_viscosity() const { return viscosity / rest_density; }
 };

@@ -3,6 +3,7 @@
 // scheme's passes in every step (a tracer, a passive scalar, a diagnostic). The fields it
 // declares are integrated by the leapfrog, sorted, written and checkpointed like the
 // scheme's, with no change anywhere else.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -17,9 +18,12 @@ public:
     virtual ~Model() = default;
     // The fields the model's terms read and write, declared on each group.
     virtual void declare_fields(Particles<D>& p) const = 0;
+    // Its fields' values at the start of a run (a checkpoint's, when resuming, replace them).
+    virtual void initialise(Particles<D>&) const {}
     // Its rates at time t, after the scheme's passes have summed theirs (the state, the
-    // pressures and the neighbour search are those of time t).
-    virtual void rates(Particles<D>& p, const Neighbours<D>& n, double time) = 0;
+    // pressures and the neighbour search are those of time t); returns the largest time step
+    // its terms allow.
+    virtual double rates(Particles<D>& p, const Neighbours<D>& n, double time) = 0;
 };
 
 template <int D>

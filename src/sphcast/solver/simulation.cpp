@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "sphcast/core/error.hpp"
 #include "sphcast/exec/parallel_for.hpp"
 #include "sphcast/integrate/leapfrog.hpp"
+#include "sphcast/solver/heat_transfer.hpp"
 
 namespace sphcast {
 
@@ -14,7 +16,7 @@ template <int D>
 Particles<D> make_particles(const SolverConfig& c, const Models<D>& models) {
     Particles<D> p;
     make_scheme<D>(c)->declare_fields(p);
-    for (const auto& m : models) m->declare_fields(p);
+    for (const auto& m : physics_models<D>(c, models)) m->declare_fields(p);
     return p;
 }
 
@@ -23,8 +25,10 @@ Simulation<D>::Simulation(const SolverConfig& c, Particles<D> particles, const D
                           Models<D> models, std::unique_ptr<Distribution<D>> distribution)
     : c_(c), scheme_(make_scheme<D>(c)), models_(std::move(models)), domain_(domain), p_(std::move(particles)),
       inlet_(std::move(inlet)), dist_(std::move(distribution)), time_(c.start_time) {
+    models_ = physics_models<D>(c_, std::move(models_));
     scheme_->declare_fields(p_);
     for (const auto& m : models_) m->declare_fields(p_);
+    for (const auto& m : models_) m->initialise(p_);
     if (dist_) {
         if (domain_.any_periodic())
             throw InputError("a distributed run has no periodic axes yet; run this case on one process");
@@ -95,7 +99,9 @@ void Simulation<D>::step(double t_limit) {
         limits.force = dist_->min(limits.force);
         limits.density_deviation = dist_->max(limits.density_deviation);
     }
-    for (const auto& m : models_) m->rates(p_, nb_, time_);
+    double model_limit = std::numeric_limits<double>::infinity();
+    for (const auto& m : models_) model_limit = std::min(model_limit, m->rates(p_, nb_, time_));
+    if (dist_ && !models_.empty()) model_limit = dist_->min(model_limit);
     density_deviation_ = limits.density_deviation;
     max_density_deviation_ = std::max(max_density_deviation_, density_deviation_);
 
@@ -108,6 +114,7 @@ void Simulation<D>::step(double t_limit) {
             << "): the run is unstable; try a smaller particles.spacing or numerics.time_step.cfl_factor";
         throw RunError(msg.str());
     }
+    dt = std::min(dt, model_limit);
     if (t_limit > time_) dt = std::min(dt, t_limit - time_);
     p_.for_each_group([&](ParticleGroup& g) { leapfrog_advance<D>(g, dt_prev_, dt); });  // Eqs. 10-12, 21
     const std::size_t spawned = inlet_ ? inlet_->advance(p_, time_, dt) : 0;  // Sec. 4.1.2

@@ -1,0 +1,180 @@
+#include "sphcast/solver/heat_transfer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "sphcast/exec/loops.hpp"
+#include "sphcast/neighbours/halo.hpp"
+#include "sphcast/physics/heat_conduction.hpp"
+#include "sphcast/physics/kernel.hpp"
+
+namespace sphcast {
+namespace {
+
+// Explicit conduction is stable for dt below about 0.15 rho c_p h^2 / k (Cleary & Monaghan
+// 1999); 0.1 leaves a margin. In the freezing range dT/dH is below 1/c_p, so c_p is the strictest.
+constexpr double conduction_factor = 0.1;
+
+template <int D, class Kernel>
+class HeatTransfer final : public Model<D> {
+public:
+    explicit HeatTransfer(const SolverConfig& c)
+        : t_(c.thermal), kernel_(real(c.h)), rest_density_(c.rest_density),
+          melt_enthalpy0_(t_.melt.enthalpy(t_.pour_temperature)) {
+        const real eta2 = real(0.01 * c.h * c.h);
+        melt_melt_ = {HeatConduction::pair_conductivity(t_.melt_conductivity, t_.melt_conductivity), eta2};
+        if (t_.conducting_die()) {
+            melt_die_ = {HeatConduction::pair_conductivity(t_.melt_conductivity, t_.die_conductivity), eta2};
+            die_die_ = {HeatConduction::pair_conductivity(t_.die_conductivity, t_.die_conductivity), eta2};
+        }
+        const double h2 = c.h * c.h;
+        double limit = conduction_factor * h2 * c.rest_density * t_.melt.specific_heat / t_.melt_conductivity;
+        if (t_.conducting_die())
+            limit = std::min(limit, conduction_factor * h2 * t_.die_density * t_.die_specific_heat / t_.die_conductivity);
+        else  // |sum_j V_j grad W| stays below 1/h: the interface term as a conduction over h
+            limit = std::min(limit, conduction_factor * c.h * c.rest_density * t_.melt.specific_heat / t_.heat_transfer_coefficient);
+        dt_limit_ = limit;
+    }
+
+    void declare_fields(Particles<D>& p) const override {
+        p.fluid.declare_integrated("enthalpy", 1, "enthalpy_rate", false);
+        p.fluid.declare({"temperature", FieldType::f32, 1, FieldRole::derived, true, ""});
+        p.fluid.declare({"solid_fraction", FieldType::f32, 1, FieldRole::derived, true, ""});
+        p.fluid.declare({"volume", FieldType::f32, 1, FieldRole::derived, false, ""});
+        p.inlet.declare({"temperature", FieldType::f32, 1, FieldRole::derived, false, ""});
+        p.inlet.declare({"volume", FieldType::f32, 1, FieldRole::derived, false, ""});
+        p.wall.declare({"volume", FieldType::f32, 1, FieldRole::property, false, ""});
+        if (t_.conducting_die()) {
+            p.wall.declare_integrated("enthalpy", 1, "enthalpy_rate", false);
+            p.wall.declare({"temperature", FieldType::f32, 1, FieldRole::derived, true, ""});
+        }
+    }
+
+    // The melt starts at the pour temperature and the die at its own (enthalpy 0); a wall
+    // particle's volume is its mass at the melt's rest density, as the set-up gave it.
+    void initialise(Particles<D>& p) const override {
+        ParticleGroup& w = p.wall;
+        const ScalarRef volume = w.scalar("volume");
+        const float* mass = w.scalar_data("mass");
+        for (std::size_t i = 0; i < w.size(); ++i) volume[i] = real(mass[i] / rest_density_);
+    }
+
+    double rates(Particles<D>& p, const Neighbours<D>& n, double) override {
+        if (t_.conducting_die()) refresh_halo(n.halo, p.wall, {"enthalpy"});
+        const ThermalView<D> melt = melt_state(p.fluid), inlet = inlet_state(p.inlet), die = die_state(p.wall);
+        const Targets melt_targets{melt.size, halo_of(p.fluid)};
+        const ScalarRef melt_rate = p.fluid.scalar("enthalpy_rate");
+        const ScalarRef rho = p.fluid.scalar("density");
+        const bool conducting = t_.conducting_die();
+        const real h_c = real(t_.heat_transfer_coefficient), t_die = real(t_.die_temperature);
+        for_each_particle(melt.size, [&](std::size_t i) { melt_rate[i] = 0; });
+        for_each_particle_balanced(melt_targets, [&](std::size_t i) {
+            ThermalSums<D, Pack> s{Pack(melt.temperature[i])};
+            const Vec<D> x = melt.position[i];
+            gather(s, i, x, kernel_, Source<D, CellGrid<D>, ThermalView<D>>{n.fluid, melt.position, melt, true}, melt_melt_);
+            gather(s, i, x, kernel_, Source<D, CellGrid<D>, ThermalView<D>>{n.inlet, inlet.position, inlet, false}, melt_melt_);
+            const Source<D, CellGrid<D>, ThermalView<D>> walls{n.wall, die.position, die, false};
+            real rate;
+            if (conducting) {
+                gather(s, i, x, kernel_, walls, melt_die_);
+                rate = total(s.conduction);
+            } else {
+                gather(s, i, x, kernel_, walls, InterfaceArea{});
+                Vec<D> g;
+                for (int a = 0; a < D; ++a) g[a] = total(s.wall_side[a]);
+                rate = total(s.conduction) - 2 * h_c * norm(g) * (melt.temperature[i] - t_die);
+            }
+            melt_rate[i] = rate / rho[i];
+        });
+        if (conducting) die_rates(p, n, melt, die);
+        return dt_limit_;
+    }
+
+private:
+    static const std::uint8_t* halo_of(ParticleGroup& g) {
+        return g.has("halo") ? integer_field<std::uint8_t>(g, "halo") : nullptr;
+    }
+
+    // T, solid fraction and volume of every melt particle (ghost copies too) from its state.
+    ThermalView<D> melt_state(ParticleGroup& f) const {
+        ThermalView<D> v{f.size(), vector_field<D>(f, "position"), f.scalar("temperature"), f.scalar("volume")};
+        const ScalarRef e = f.scalar("enthalpy"), solid = f.scalar("solid_fraction"), rho = f.scalar("density"), m = f.scalar("mass");
+        for_each_particle(v.size, [&](std::size_t i) {
+            const double H = melt_enthalpy0_ + double(e[i]);
+            v.temperature[i] = real(t_.melt.temperature(H));
+            solid[i] = real(1 - t_.melt.liquid_fraction(H));
+            v.volume[i] = m[i] / rho[i];
+        });
+        return v;
+    }
+
+    ThermalView<D> inlet_state(ParticleGroup& g) const {
+        ThermalView<D> v{g.size(), vector_field<D>(g, "position"), g.scalar("temperature"), g.scalar("volume")};
+        const ScalarRef rho = g.scalar("density"), m = g.scalar("mass");
+        const real pour = real(t_.pour_temperature);
+        for_each_particle(v.size, [&](std::size_t i) {
+            v.temperature[i] = pour;
+            v.volume[i] = m[i] / rho[i];
+        });
+        return v;
+    }
+
+    ThermalView<D> die_state(ParticleGroup& w) const {
+        ThermalView<D> v{w.size(), vector_field<D>(w, "position"), {}, w.scalar("volume")};
+        if (!t_.conducting_die()) return v;
+        v.temperature = w.scalar("temperature");
+        const ScalarRef e = w.scalar("enthalpy");
+        for_each_particle(v.size, [&](std::size_t i) { v.temperature[i] = real(die_temperature(t_, e[i])); });
+        return v;
+    }
+
+    // The die's particles within a cell of heat: fluid within a support, or a neighbour cell
+    // holding die that has changed temperature. Elsewhere every neighbour is at the die's
+    // initial temperature and the rate is exactly zero.
+    void die_rates(Particles<D>& p, const Neighbours<D>& n, const ThermalView<D>& melt, const ThermalView<D>& die) const {
+        ParticleGroup& w = p.wall;
+        const ScalarRef e = w.scalar("enthalpy"), rate = w.scalar("enthalpy_rate");
+        std::vector<char> heated(die.size);
+        for (std::size_t i = 0; i < die.size; ++i) heated[i] = e[i] != 0;
+        std::vector<char> active = n.wall.dilate(n.wall.cells_holding(heated));
+        for (std::size_t k = 0; k < active.size() && k < n.wall_near_fluid.size(); ++k) active[k] |= n.wall_near_fluid[k];
+        const Targets targets{die.size, halo_of(w)};
+        const real rho_c = real(1 / t_.die_density);
+        for_each_particle_balanced(die.size, [&](std::size_t i) {
+            if (targets.skips(i) || !active[n.wall.cell_of(die.position[i])]) {
+                rate[i] = 0;
+                return;
+            }
+            ThermalSums<D, Pack> s{Pack(die.temperature[i])};
+            const Vec<D> x = die.position[i];
+            gather(s, i, x, kernel_, Source<D, CellGrid<D>, ThermalView<D>>{n.fluid, melt.position, melt, false}, melt_die_);
+            gather(s, i, x, kernel_, Source<D, CellGrid<D>, ThermalView<D>>{n.wall, die.position, die, true}, die_die_);
+            rate[i] = total(s.conduction) * rho_c;
+        });
+    }
+
+    ThermalConfig t_;
+    Kernel kernel_;
+    double rest_density_;
+    double melt_enthalpy0_;
+    HeatConduction melt_melt_, melt_die_, die_die_;
+    double dt_limit_ = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace
+
+template <int D>
+std::shared_ptr<Model<D>> make_heat_transfer(const SolverConfig& c) {
+    switch (c.kernel) {
+        case KernelChoice::cubic_spline: return std::make_shared<HeatTransfer<D, CubicSplineKernel<D>>>(c);
+        case KernelChoice::wendland_c2: return std::make_shared<HeatTransfer<D, WendlandC2Kernel<D>>>(c);
+    }
+    throw std::logic_error("make_heat_transfer: unknown kernel");
+}
+
+template std::shared_ptr<Model<2>> make_heat_transfer<2>(const SolverConfig&);
+template std::shared_ptr<Model<3>> make_heat_transfer<3>(const SolverConfig&);
+
+}  // namespace sphcast
