@@ -200,6 +200,18 @@ TEST(CaseReader, ReadsEveryKeyOfAFile) {
     EXPECT_EQ(c.wall_planes[0].max, (Vec3{0.9, 0.1, 0}));
     EXPECT_FALSE(c.write_vtu);
     EXPECT_EQ(c.threads, 4);
+    EXPECT_TRUE(c.thermal.enabled);
+    EXPECT_EQ(c.thermal.liquidus, 615.0);
+    EXPECT_EQ(c.thermal.solidus, 577.0);
+    EXPECT_EQ(c.thermal.latent_heat, 4.2e5);
+    EXPECT_EQ(c.thermal.specific_heat, 1100.0);
+    EXPECT_EQ(c.thermal.conductivity, 80.0);
+    EXPECT_EQ(c.thermal.pour_temperature, 700.0);
+    EXPECT_EQ(c.thermal.die_temperature, 250.0);
+    EXPECT_EQ(c.thermal.die_density, 7700.0);
+    EXPECT_EQ(c.thermal.die_specific_heat, 470.0);
+    EXPECT_EQ(c.thermal.die_conductivity, 25.0);
+    EXPECT_EQ(c.thermal.heat_transfer_coefficient, 0.0);
     EXPECT_EQ(c.validation.type, "dam_break");
     EXPECT_EQ(c.validation.column_width, 0.3);
     EXPECT_EQ(c.validation.column_height, 0.6);
@@ -331,6 +343,32 @@ TEST(CaseReaderErrors, OutOfRange) {
         {minimal + "run:\n  threads: -1", "bad.yaml:14:12", "run.threads",
          "must be >= 0 (got -1)", "threads: 0"},
     });
+}
+
+// Issue 15's bad input: each names the key, its line and what to do.
+TEST(CaseReaderErrors, ThermalKeys) {
+    const std::string on = "thermal:\n  enabled: true\n";
+    expect_errors({
+        {minimal + "thermal:\n  melt:\n    liquidus: 600", "bad.yaml:15:15", "thermal.melt.liquidus",
+         "is given, but thermal.enabled is false, so it would be ignored", "Set 'thermal.enabled: true'"},
+        {minimal + on + "  melt:\n    solidus: 620\n    liquidus: 600", "bad.yaml:16:14", "thermal.melt.solidus",
+         "is above thermal.melt.liquidus (620 > 600)", "give solidus <= liquidus"},
+        {minimal + on + "  melt:\n    conductivity: -95", "bad.yaml:16:19", "thermal.melt.conductivity",
+         "must be > 0 (got -95)", "conductivity: 95"},
+        {minimal + on + "  melt:\n    latent_heat: -1", "bad.yaml:16:18", "thermal.melt.latent_heat",
+         "must be >= 0 (got -1)", "latent_heat: 389e3"},
+        {minimal + on + "  die:\n    density: 0", "bad.yaml:16:14", "thermal.die.density", "must be > 0 (got 0)",
+         "density: 7800"},
+        {minimal + on + "  die:\n    heat_transfer_coefficient: 5000\n    conductivity: 28", "bad.yaml:17:19",
+         "thermal.die.conductivity", "is given together with thermal.die.heat_transfer_coefficient",
+         "set heat_transfer_coefficient to 0 for a conducting die"},
+        {minimal + "output:\n  picture_field: temperature", "bad.yaml:14:18", "output.picture_field",
+         "'temperature' needs heat transfer, but thermal.enabled is false", "Set 'thermal.enabled: true'"},
+    });
+    // A held die keeps its temperature key, and a thermal case round-trips without the ignored keys.
+    const Case held = read_case_text(minimal + on + "  die:\n    heat_transfer_coefficient: 5000\n    temperature: 180", "ok.yaml");
+    EXPECT_EQ(held.thermal.die_temperature, 180.0);
+    EXPECT_EQ(read_case_text(case_to_yaml(held), "ok.yaml"), held);
 }
 
 TEST(CaseReaderErrors, WrongType) {

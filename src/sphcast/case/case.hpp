@@ -102,6 +102,7 @@ struct ThermalSpec {
     double specific_heat = 1080;                // J/(kg K)
     double conductivity = 95;                   // W/(m K)
     double pour_temperature = 680;              // degC
+    double rigid_fraction = 0.5;                // solid fraction at which the melt stops
     double die_temperature = 200;               // degC
     double die_density = 7800;                  // kg/m^3
     double die_specific_heat = 460;             // J/(kg K)

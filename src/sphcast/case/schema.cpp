@@ -319,6 +319,12 @@ std::vector<CaseKey> make_table() {
         {.path = "thermal.melt.pour_temperature", .type = number, .default_yaml = "680", .unit = "degC",
          .doc = "Temperature of the melt at the start and as the inlet delivers it.",
          .field = SPHCAST_FIELD(c.thermal.pour_temperature)},
+        {.path = "thermal.melt.rigid_fraction", .type = number, .default_yaml = "0.5", .min = above(0),
+         .max = at_most(1),
+         .doc = "Solid fraction at which the melt stops flowing (Flemings' critical fraction) and is held at rest; "
+                "below it the viscosity rises as fluid.viscosity (1 - f_s / this)^(-2.5 this) (Krieger & Dougherty "
+                "1959), at most 1000 times.",
+         .field = SPHCAST_FIELD(c.thermal.rigid_fraction)},
         {.path = "thermal.die.temperature", .type = number, .default_yaml = "200", .unit = "degC",
          .doc = "The die's initial temperature (held there with a heat_transfer_coefficient).",
          .field = SPHCAST_FIELD(c.thermal.die_temperature)},

@@ -62,6 +62,7 @@ enum FlowRead : unsigned {
     reads_wall_depth = 1u << 5,
     reads_sees_fluid = 1u << 6,
     reads_control_row = 1u << 7,
+    reads_viscosity = 1u << 8,
 };
 
 template <int D>
@@ -74,6 +75,7 @@ struct FlowView {
     // fluid only
     VectorRef<D> acceleration, xsph_velocity;
     ScalarRef density_rate;
+    ScalarRef viscosity;  // with heat transfer: each particle's (physics/mushy_viscosity.hpp)
     // walls only
     VectorRef<D> wall_normal;
     ScalarRef wall_depth, sees_fluid;
@@ -93,6 +95,7 @@ struct FlowView {
         if (reads & reads_wall_depth) f(v.wall_depth.v);
         if (reads & reads_sees_fluid) f(v.sees_fluid.v);
         if (reads & reads_control_row) f(v.control_row.v);
+        if (reads & reads_viscosity) f(v.viscosity.v);
     }
     // The particles this process computes.
     Targets targets() const { return {size, halo}; }
@@ -102,7 +105,8 @@ struct FlowView {
         int n = 0;
         if (reads & reads_velocity) n += D;
         if (reads & reads_strain_rate) n += sym_size<D>;
-        for (unsigned bit : {reads_density, reads_pressure, reads_mass, reads_wall_depth, reads_sees_fluid, reads_control_row})
+        for (unsigned bit : {reads_density, reads_pressure, reads_mass, reads_wall_depth, reads_sees_fluid, reads_control_row,
+                             reads_viscosity})
             n += (reads & bit) ? 1 : 0;
         return n;
     }
@@ -127,6 +131,7 @@ FlowView<D> flow_view(ParticleGroup& g) {
     sca("wall_depth", v.wall_depth);
     sca("sees_fluid", v.sees_fluid);
     sca("control_row", v.control_row);
+    sca("viscosity", v.viscosity);
     if (g.has("halo")) v.halo = integer_field<std::uint8_t>(g, "halo");
     return v;
 }

@@ -37,17 +37,21 @@ struct PressureGradient {
     }
 };
 
-// Eq. 6, viscous part, with one dynamic viscosity mu for the melt. Reads mu / rho_i^2 and
-// eps_i (s.mu_over_rho2_i, s.eps_i), rho_j, m_j and eps_j; adds to s.acceleration.
+// Eq. 6, viscous part. Reads mu_i / rho_i^2 and eps_i (s.mu_over_rho2_i, s.eps_i), rho_j, m_j
+// and eps_j; adds to s.acceleration. mu_j is one dynamic viscosity for the group, or with
+// PerParticle each neighbour's own (the melt's in its freezing range, physics/mushy_viscosity.hpp).
+template <bool PerParticle = false>
 struct ViscousStress {
-    static constexpr unsigned reads = reads_density | reads_mass | reads_strain_rate;
+    static constexpr unsigned reads = reads_density | reads_mass | reads_strain_rate | (PerParticle ? reads_viscosity : 0u);
     real mu = 0;
 
     template <int D, class R, class S>
     void pair(S& s, const Pair<D, R>& p, const FlowView<D>& j) const {
         const R rho_j = p.of(j.density);
+        R mu_j = mu;
+        if constexpr (PerParticle) mu_j = p.of(j.viscosity);
         add_where(p.near, s.acceleration,
-                  viscous_acceleration<D, R>(p.of(j.mass), R(s.mu_over_rho2_i), s.eps_i, mu / (rho_j * rho_j),
+                  viscous_acceleration<D, R>(p.of(j.mass), R(s.mu_over_rho2_i), s.eps_i, mu_j / (rho_j * rho_j),
                                              p.of(j.strain_rate), p.grad_w()));
     }
 };

@@ -39,6 +39,7 @@ SolverConfig solver_config_of(const Case& c) {
     s.thermal.die_specific_heat = t.die_specific_heat;
     s.thermal.die_conductivity = t.die_conductivity;
     s.thermal.heat_transfer_coefficient = t.heat_transfer_coefficient;
+    s.thermal.rigid_fraction = t.rigid_fraction;
     return s;
 }
 

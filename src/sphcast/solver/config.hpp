@@ -38,6 +38,7 @@ struct ThermalConfig {
     double die_specific_heat = 0;      // [J/(kg K)]
     double die_conductivity = 0;       // [W/(m K)]
     double heat_transfer_coefficient = 0;  // h_c [W/(m^2 K)]; > 0: the die is held, not conducting
+    double rigid_fraction = 0.5;       // solid fraction past which the melt is held (physics/mushy_viscosity.hpp)
     bool conducting_die() const { return heat_transfer_coefficient <= 0; }
 };
 

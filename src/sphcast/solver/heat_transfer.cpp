@@ -6,9 +6,11 @@
 #include <stdexcept>
 
 #include "sphcast/exec/loops.hpp"
+#include "sphcast/integrate/time_step.hpp"
 #include "sphcast/neighbours/halo.hpp"
 #include "sphcast/physics/heat_conduction.hpp"
 #include "sphcast/physics/kernel.hpp"
+#include "sphcast/physics/mushy_viscosity.hpp"
 
 namespace sphcast {
 namespace {
@@ -22,7 +24,8 @@ class HeatTransfer final : public Model<D> {
 public:
     explicit HeatTransfer(const SolverConfig& c)
         : t_(c.thermal), kernel_(real(c.h)), rest_density_(c.rest_density),
-          melt_enthalpy0_(t_.melt.enthalpy(t_.pour_temperature)) {
+          melt_enthalpy0_(t_.melt.enthalpy(t_.pour_temperature)), mushy_{c.viscosity, c.thermal.rigid_fraction},
+          h_(c.h), viscous_factor_(c.time_step.viscous) {
         const real eta2 = real(0.01 * c.h * c.h);
         melt_melt_ = {HeatConduction::pair_conductivity(t_.melt_conductivity, t_.melt_conductivity), eta2};
         if (t_.conducting_die()) {
@@ -43,6 +46,7 @@ public:
         p.fluid.declare({"temperature", FieldType::f32, 1, FieldRole::derived, true, ""});
         p.fluid.declare({"solid_fraction", FieldType::f32, 1, FieldRole::derived, true, ""});
         p.fluid.declare({"volume", FieldType::f32, 1, FieldRole::derived, false, ""});
+        if (mushy_.liquid > 0) p.fluid.declare({"viscosity", FieldType::f32, 1, FieldRole::derived, false, ""});
         p.inlet.declare({"temperature", FieldType::f32, 1, FieldRole::derived, false, ""});
         p.inlet.declare({"volume", FieldType::f32, 1, FieldRole::derived, false, ""});
         p.wall.declare({"volume", FieldType::f32, 1, FieldRole::property, false, ""});
@@ -61,9 +65,15 @@ public:
         for (std::size_t i = 0; i < w.size(); ++i) volume[i] = real(mass[i] / rest_density_);
     }
 
+    // T, solid fraction, volume and viscosity of the state at t, for the flow's passes too.
+    void prepare(Particles<D>& p) override {
+        melt_ = melt_state(p.fluid);
+        inlet_ = inlet_state(p.inlet);
+    }
+
     double rates(Particles<D>& p, const Neighbours<D>& n, double) override {
         if (t_.conducting_die()) refresh_halo(n.halo, p.wall, {"enthalpy"});
-        const ThermalView<D> melt = melt_state(p.fluid), inlet = inlet_state(p.inlet), die = die_state(p.wall);
+        const ThermalView<D> &melt = melt_, &inlet = inlet_, die = die_state(p.wall);
         const Targets melt_targets{melt.size, halo_of(p.fluid)};
         const ScalarRef melt_rate = p.fluid.scalar("enthalpy_rate");
         const ScalarRef rho = p.fluid.scalar("density");
@@ -89,7 +99,8 @@ public:
             melt_rate[i] = rate / rho[i];
         });
         if (conducting) die_rates(p, n, melt, die);
-        return dt_limit_;
+        hold_rigid(p.fluid);
+        return std::min(dt_limit_, viscous_factor_ * viscous_time_step(h_, largest_viscosity_ / rest_density_));
     }
 
 private:
@@ -97,17 +108,38 @@ private:
         return g.has("halo") ? integer_field<std::uint8_t>(g, "halo") : nullptr;
     }
 
-    // T, solid fraction and volume of every melt particle (ghost copies too) from its state.
-    ThermalView<D> melt_state(ParticleGroup& f) const {
+    // T, solid fraction, volume and viscosity of every melt particle (ghost copies too) from
+    // its state; notes the largest viscosity, for the viscous time step.
+    ThermalView<D> melt_state(ParticleGroup& f) {
         ThermalView<D> v{f.size(), vector_field<D>(f, "position"), f.scalar("temperature"), f.scalar("volume")};
         const ScalarRef e = f.scalar("enthalpy"), solid = f.scalar("solid_fraction"), rho = f.scalar("density"), m = f.scalar("mass");
-        for_each_particle(v.size, [&](std::size_t i) {
+        const ScalarRef mu = f.has("viscosity") ? f.scalar("viscosity") : ScalarRef{};
+        largest_viscosity_ = max_over_particles(v.size, [&](std::size_t i) {
             const double H = melt_enthalpy0_ + double(e[i]);
+            const double fs = 1 - t_.melt.liquid_fraction(H);
             v.temperature[i] = real(t_.melt.temperature(H));
-            solid[i] = real(1 - t_.melt.liquid_fraction(H));
+            solid[i] = real(fs);
             v.volume[i] = m[i] / rho[i];
+            if (!mu.v) return 0.0;
+            mu[i] = real(mushy_(fs));
+            return double(mu[i]);
         });
         return v;
+    }
+
+    // Melt past the rigidity fraction stops: held at rest, it stays in the melt (its mass and
+    // the cavity it fills) and pushes on the melt around it as a wall of fluid particles does
+    // (the dynamic boundary particles of DualSPHysics); it moves again if it remelts.
+    void hold_rigid(ParticleGroup& f) const {
+        const ScalarRef solid = f.scalar("solid_fraction");
+        const VectorRef<D> a = vector_field<D>(f, "acceleration"), v_half = vector_field<D>(f, "velocity_half");
+        const VectorRef<D> xsph = f.has("xsph_velocity") ? vector_field<D>(f, "xsph_velocity") : VectorRef<D>{};
+        for_each_particle(f.size(), [&](std::size_t i) {
+            if (!mushy_.rigid(solid[i])) return;
+            a.set(i, Vec<D>{});
+            v_half.set(i, Vec<D>{});
+            if (xsph.c[0]) xsph.set(i, Vec<D>{});
+        });
     }
 
     ThermalView<D> inlet_state(ParticleGroup& g) const {
@@ -159,8 +191,12 @@ private:
     Kernel kernel_;
     double rest_density_;
     double melt_enthalpy0_;
+    MushyViscosity mushy_;
+    double h_, viscous_factor_;
     HeatConduction melt_melt_, melt_die_, die_die_;
     double dt_limit_ = std::numeric_limits<double>::infinity();
+    ThermalView<D> melt_, inlet_;  // the state at t, from prepare()
+    double largest_viscosity_ = 0;
 };
 
 }  // namespace

@@ -9,11 +9,14 @@
 // temperature): in single precision a particle's change in a step, often below a millionth of
 // c_p T, would otherwise round away. The inlet's new rows enter with zero, at the pour temperature.
 //
-// A step's pass, after the flow's:
-//   every particle        T, solid fraction and volume from the state at t
-//   melt <- melt, inlet   conduction                        Cleary & Monaghan (1999)
-//   melt <- die           conduction, or h_c A (T - T_die)  (physics/heat_conduction.hpp)
-//   die <- melt, die      conduction, for die particles within a cell of heat
+// Its passes in a step:
+//   before the flow's passes (prepare):
+//     every melt particle   T, solid fraction, volume, viscosity   (physics/mushy_viscosity.hpp)
+//   after them (rates):
+//     melt <- melt, inlet   conduction                        Cleary & Monaghan (1999)
+//     melt <- die           conduction, or h_c A (T - T_die)  (physics/heat_conduction.hpp)
+//     die <- melt, die      conduction, for die particles within a cell of heat
+//     melt past the rigidity fraction   held at rest
 #include <memory>
 
 #include "sphcast/solver/config.hpp"

@@ -20,6 +20,9 @@ public:
     virtual void declare_fields(Particles<D>& p) const = 0;
     // Its fields' values at the start of a run (a checkpoint's, when resuming, replace them).
     virtual void initialise(Particles<D>&) const {}
+    // Its derived fields at time t, before the scheme's passes, which may read them (a
+    // temperature-dependent viscosity).
+    virtual void prepare(Particles<D>&) {}
     // Its rates at time t, after the scheme's passes have summed theirs (the state, the
     // pressures and the neighbour search are those of time t); returns the largest time step
     // its terms allow.

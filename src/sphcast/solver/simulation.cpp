@@ -93,6 +93,7 @@ void Simulation<D>::step(double t_limit) {
     nb_.wall_near_fluid = nb_.wall.cells_near(fluid_x, p_.fluid.size());
     nb_.inlet_near_fluid = nb_.inlet.cells_near(fluid_x, p_.fluid.size());
 
+    for (const auto& m : models_) m->prepare(p_);
     StepLimits limits = scheme_->rates(p_, nb_, steps_);
     if (dist_) {
         limits.courant = dist_->min(limits.courant);

@@ -315,18 +315,25 @@ private:
 
     // Pass 2 over the melt: the viscous part of Eq. 6, which reads the neighbours' strain rates;
     // returns the smallest force limit of Eq. 14.
+    // The melt's own viscosity is one number, or with heat transfer each particle's (set by the
+    // model's state pass, solver/heat_transfer.hpp); the inlet and the walls stay liquid.
     double viscous_rates() {
+        return fluid_.viscosity.v ? viscous_rates(ViscousStress<true>{}) : viscous_rates(ViscousStress<false>{real(c_.viscosity)});
+    }
+
+    template <class MeltTerm>
+    double viscous_rates(const MeltTerm& melt) {
         const FlowView<D>& f = fluid_;
-        const ViscousStress term{real(c_.viscosity)};
+        const ViscousStress<false> term{real(c_.viscosity)};
         const real mu = real(c_.viscosity);
         return min_over_particles(f.targets(), [&](std::size_t i) {
             ViscousSums<Pack> s;
             const real rho = f.density[i];
-            s.mu_over_rho2_i = mu / (rho * rho);
+            s.mu_over_rho2_i = (f.viscosity.v ? f.viscosity[i] : mu) / (rho * rho);
             const SymTensor<D> eps = f.strain_rate[i];
             for (int k = 0; k < sym_size<D>; ++k) s.eps_i.c[k] = eps.c[k];
             const Vec<D> x = f.position[i];
-            gather(s, i, x, kernel_, source(nb_->fluid, fluid_, true), term);
+            gather(s, i, x, kernel_, source(nb_->fluid, fluid_, true), melt);
             gather(s, i, x, kernel_, source(nb_->inlet, inlet_, false), term);
             if (c_.no_slip) gather(s, i, x, kernel_, source(nb_->wall, wall_, false), term);
             Vec<D> acc = f.acceleration[i];

@@ -63,6 +63,20 @@ output:
   vtu: false
 run:
   threads: 4
+thermal:
+  enabled: true
+  melt:
+    liquidus: 615
+    solidus: 577
+    latent_heat: 4.2e5
+    specific_heat: 1100
+    conductivity: 80
+    pour_temperature: 700
+  die:
+    temperature: 250
+    density: 7700
+    specific_heat: 470
+    conductivity: 25
 validation:
   type: dam_break
   column_width: 0.3
