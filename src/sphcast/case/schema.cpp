@@ -135,7 +135,8 @@ std::vector<CaseKey> make_table() {
         {.path = "walls.lj_n2", .type = integer, .default_yaml = "4", .min = at_least(1),
          .doc = "Attractive exponent.", .field = SPHCAST_FIELD(c.lj_n2)},
         {.path = "walls.layers", .type = integer, .default_yaml = "0", .min = at_least(0),
-         .doc = "Wall particle layers; 0 fills the kernel support.",
+         .doc = "Wall particle layers; 0 fills the kernel support (and with a conducting die, thermal.enabled, "
+                "reaches 3 sqrt(alpha_die (time.end - time.start)) deep).",
          .field = SPHCAST_FIELD(c.wall_layers)},
 
         {.path = "domain.periodic", .type = choice_list, .default_yaml = "[]", .choices = axes,

@@ -221,6 +221,15 @@ int wall_layer_count(const Case& c) {
     return int(std::ceil(2.0 * c.smoothing_ratio - 1e-9));  // rows 0..-(n-1) dp reach 2h past the first fluid row
 }
 
+int die_wall_layer_count(const Case& c) {
+    const int rows = wall_layer_count(c);
+    const ThermalSpec& t = c.thermal;
+    if (!t.enabled || t.heat_transfer_coefficient > 0) return rows;
+    const double alpha = t.die_conductivity / (t.die_density * t.die_specific_heat);
+    const double depth = 3 * std::sqrt(alpha * std::max(0.0, c.end_time - c.start_time));
+    return std::max(rows, 1 + int(std::ceil(depth / c.spacing - 1e-9)));
+}
+
 template <int D>
 Domain<D> domain_of(const Case& c) {
     Domain<D> d;
@@ -235,7 +244,7 @@ Domain<D> domain_of(const Case& c) {
 template <int D>
 Setup<D> build_box_setup(const Case& c) {
     const real mass = real(c.density * std::pow(c.spacing, D));
-    const int rows = wall_layer_count(c);
+    const int rows = die_wall_layer_count(c);
     Setup<D> s{make_particles<D>(solver_config_of(c)), domain_of<D>(c)};
     Particles<D>& p = s.particles;
     const ParticleEstimate e = box_particle_estimate<D>(c, rows, bytes_per_particle(p));

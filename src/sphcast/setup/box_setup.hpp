@@ -21,6 +21,11 @@ Setup<D> build_box_setup(const Case& c);
 // fluid particle one spacing from the wall has a full kernel support.
 int wall_layer_count(const Case& c);
 
+// Rows of the die's walls: wall_layer_count's, and with a conducting die (thermal) at least
+// enough that the heat does not reach the last row by time.end: 3 sqrt(alpha_die t) deep,
+// where the rise is 3 % of the face's (erfc 1.5); the last row is adiabatic.
+int die_wall_layer_count(const Case& c);
+
 template <int D>
 Domain<D> domain_of(const Case& c);
 

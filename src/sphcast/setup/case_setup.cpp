@@ -29,7 +29,7 @@ std::shared_ptr<const Outline2D> read_die2(const Case& c) {
     o.wall_layer = c.geometry_file.wall_layer;
     o.inlet_layer = c.geometry_file.inlet_layer;
     auto outline = std::make_shared<const Outline2D>(read_dxf_outline(c.geometry_file.file, o));
-    check_fits_in_memory(estimate_particles(2, outline->area(), outline->perimeter(), c.spacing, wall_layer_count(c)),
+    check_fits_in_memory(estimate_particles(2, outline->area(), outline->perimeter(), c.spacing, die_wall_layer_count(c)),
                          c.spacing, 2, c.geometry_file.file);
     return outline;
 }
@@ -40,7 +40,7 @@ std::shared_ptr<const SurfaceMesh> read_die3(const Case& c) {
     // A first mesh at the CAD kernel's own size gives volume and area, so that a die too
     // large for memory is refused before the fine mesh and the particles are made.
     const SurfaceMesh coarse = read_cad(c.geometry_file.file, o);
-    check_fits_in_memory(estimate_particles(3, coarse.volume(), coarse.area(), c.spacing, wall_layer_count(c)),
+    check_fits_in_memory(estimate_particles(3, coarse.volume(), coarse.area(), c.spacing, die_wall_layer_count(c)),
                          c.spacing, 3, c.geometry_file.file);
     o.mesh_size = c.spacing;
     return std::make_shared<const SurfaceMesh>(read_cad(c.geometry_file.file, o));
@@ -138,7 +138,7 @@ void add_wall(Particles<D>& p, const Case& c, const Vec<D, double>& x, const Vec
 template <int D>
 void add_die_walls(Particles<D>& p, const Case& c, const Die<D>& die, const std::optional<Gate<D>>& gate, double duct_length) {
     const real mass = real(c.density * std::pow(c.spacing, D));
-    const int rows = wall_layer_count(c);
+    const int rows = die_wall_layer_count(c);
     const std::size_t first = p.wall.size();
     const double offset = wall_offset * c.spacing;
     if constexpr (D == 2) {
