@@ -4,7 +4,6 @@
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -227,8 +226,8 @@ int main(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 128 * 1024);
     // Under mpirun every process runs the same command; process 0 speaks for them.
     sphcast::Processes processes(argc, argv);
-    std::ofstream quiet;
-    if (!sphcast::is_root_process()) std::cout.rdbuf(quiet.rdbuf());
+    // A stream in a failed state writes nothing (and, unlike a borrowed buffer, outlives main).
+    if (!sphcast::is_root_process()) std::cout.setstate(std::ios_base::badbit);
     try {
         for (int i = 1; i < argc; ++i) {
             const std::string s = argv[i];

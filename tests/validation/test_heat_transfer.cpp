@@ -5,13 +5,17 @@
 //   2. Melt against a conducting die (Carslaw & Jaeger): the interface temperature and the flux.
 //   3. One-phase Stefan problem: the solid front s = 2 lambda sqrt(alpha t).
 //   4. Energy: the total enthalpy of melt and die stays constant while the melt freezes.
-//   5. A die held behind an interface coefficient h_c: lumped cooling of a thin melt layer.
+//   5. A die held behind an interface coefficient h_c: lumped cooling of a thin melt layer; and
+//      the fluidity test, melt driven into a thin strip until its front freezes (Flemings).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
+#include "sphcast/case/reader.hpp"
+#include "sphcast/setup/case_setup.hpp"
+#include "sphcast/setup/solver_config.hpp"
 #include "sphcast/solver/add_particles.hpp"
 #include "sphcast/solver/heat_transfer.hpp"
 #include "sphcast/solver/simulation.hpp"
@@ -48,8 +52,10 @@ Simulation<2> strip_run(const SolverConfig& c, const Strip& s) {
     for (int i = 0; i < s.melt + s.die; ++i)
         for (int j = 0; j < s.across; ++j) {
             const Vec<2> x{{real((i + 0.5) * s.dp), real((j + 0.5) * s.dp)}};
+            // a die column's depth behind the nearer of its two faces
+            const real depth = real(std::min(i - s.melt, s.melt + s.die - 1 - i) * s.dp);
             if (i < s.melt) add_fluid_particle<2>(p, x, Vec<2>{}, m, real(c.rest_density));
-            else add_wall_particle<2>(p, x, m, real(c.rest_density), Vec<2>{{-1, 0}}, 0);
+            else add_wall_particle<2>(p, x, m, real(c.rest_density), Vec<2>{{-1, 0}}, depth);
         }
     Domain<2> d;
     d.periodic = {true, true};
@@ -305,6 +311,72 @@ TEST(HeatTransfer, HeldDieCoolsAThinLayerAtTheInterfaceCoefficient) {
     std::printf("held die, Bi = 0.01: mean temperature %.4f after tau/2 (lumped %.4f), %+.2f %%; %zu steps\n", mean, exact,
                 100 * (mean / exact - 1), sim.steps());
     EXPECT_LT(std::abs(mean / exact - 1), 0.03);
+}
+
+// --- 5. Fluidity: the flow length of a strip (cases/fluidity_2d.yaml) ----------------------------
+// Interface-controlled solidification of a strip of thickness d cooled on both faces: each
+// cross-section cools as a lump, rho d / 2 dH/dt = -h_c (T(H) - T_die), so its metal reaches the
+// rigidity fraction f_r after
+//   t_f = rho d / (2 h_c) integral from H(f_r) to H(T_pour) of dH / (T(H) - T_die)
+//       = rho d / (2 h_c) [c_p ln((T_pour - T_die) / (T_l - T_die))
+//                          + (c_p + L / (T_l - T_s)) ln((T_l - T_die) / (T_r - T_die))],
+// T_r = T_l - f_r (T_l - T_s), and the front, the first metal poured, stops there: L_f = V t_f
+// (Flemings 1974, Solidification Processing, Ch. 7, whose closed form takes the mushy zone's
+// sensible heat as zero: rho V d (f_r L + c_p (T_pour - T_l)) / (2 h_c (T_l - T_die))).
+struct Fluidity {
+    double length = 0, front = 0, predicted = 0, flemings = 0, time = 0;
+};
+
+Fluidity fluidity(const std::vector<std::string>& sets) {
+    const Case c = read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/fluidity_2d.yaml", sets);
+    const ThermalSpec& t = c.thermal;
+    const double V = c.inlet.velocity, d = c.inlet.width, T_r = t.liquidus - t.rigid_fraction * (t.liquidus - t.solidus);
+    const double integral = t.specific_heat * std::log((t.pour_temperature - t.die_temperature) / (t.liquidus - t.die_temperature)) +
+                            (t.specific_heat + t.latent_heat / (t.liquidus - t.solidus)) *
+                                std::log((t.liquidus - t.die_temperature) / (T_r - t.die_temperature));
+    Fluidity r;
+    r.predicted = V * c.density * d / (2 * t.heat_transfer_coefficient) * integral;
+    r.flemings = c.density * V * d * (t.rigid_fraction * t.latent_heat + t.specific_heat * (t.pour_temperature - t.liquidus)) /
+                 (2 * t.heat_transfer_coefficient * (t.liquidus - t.die_temperature));
+    CaseSetup<2> s = build_case_setup<2>(c);
+    Simulation<2> sim(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet));
+    const ParticleGroup& f = sim.particles().fluid;
+    // Run until the first melt reaches f_r and is held: there the strip chokes. (The plug
+    // flow's tip is rounded, its first-poured metal pushed off the faces, so the metal just
+    // behind the tip freezes first.)
+    while (sim.time() < c.end_time && r.length == 0) {
+        sim.step(c.end_time);
+        const VectorRef<2> x = vector_field<2>(f, "position");
+        const float* fs = f.scalar_data("solid_fraction");
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            r.front = std::max(r.front, double(x.c[0][i]));
+            if (fs[i] >= t.rigid_fraction) r.length = std::max(r.length, double(x.c[0][i]));
+        }
+        r.time = sim.time();
+    }
+    std::printf("fluidity, k %.0f, pour %.0f degC, die %.0f degC: first melt held at %.1f mm after %.3f s (front at %.1f mm); "
+                "V t_f = %.1f mm (%+.1f %%), t_f = %.3f s; Flemings' closed form %.1f mm\n",
+                t.conductivity, t.pour_temperature, t.die_temperature, 1e3 * r.length, r.time, 1e3 * r.front, 1e3 * r.predicted,
+                100 * (r.length / r.predicted - 1), r.predicted / V, 1e3 * r.flemings);
+    return r;
+}
+
+// Flemings' estimate is for a strip that cools as a lump, Biot number h_c d / (2 k) << 1: the
+// case's melt (k = 95, Bi = 0.1) freezes by the faces some 20 K ahead of its core in the freezing
+// range (its own run: the first metal is held 13 % short of V t_f); at k = 475, Bi = 0.02.
+TEST(HeatTransfer, FluidityLengthFollowsFlemingsAndThePourAndDieTemperatures) {
+    const Fluidity own = fluidity({});
+    EXPECT_LT(own.length, own.predicted);
+    const std::string lumped = "thermal.melt.conductivity=475";
+    const Fluidity base = fluidity({lumped});
+    ASSERT_GT(base.length, 0) << "the front did not freeze by time.end";
+    EXPECT_LT(std::abs(base.length / base.predicted - 1), 0.1);
+    const Fluidity hotter = fluidity({lumped, "thermal.melt.pour_temperature=680"});
+    const Fluidity colder = fluidity({lumped, "thermal.die.temperature=100"});
+    EXPECT_GT(hotter.length, base.length * 1.05);  // predicted +13 %
+    EXPECT_LT(colder.length, base.length * 0.95);  // predicted -21 %
+    EXPECT_LT(std::abs(hotter.length / hotter.predicted - 1), 0.1);
+    EXPECT_LT(std::abs(colder.length / colder.predicted - 1), 0.1);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ public:
     explicit HeatTransfer(const SolverConfig& c)
         : t_(c.thermal), kernel_(real(c.h)), rest_density_(c.rest_density),
           melt_enthalpy0_(t_.melt.enthalpy(t_.pour_temperature)), mushy_{c.viscosity, c.thermal.rigid_fraction},
-          h_(c.h), viscous_factor_(c.time_step.viscous) {
+          h_(c.h), dp_(c.spacing), viscous_factor_(c.time_step.viscous) {
         const real eta2 = real(0.01 * c.h * c.h);
         melt_melt_ = {HeatConduction::pair_conductivity(t_.melt_conductivity, t_.melt_conductivity), eta2};
         if (t_.conducting_die()) {
@@ -36,9 +36,10 @@ public:
         double limit = conduction_factor * h2 * c.rest_density * t_.melt.specific_heat / t_.melt_conductivity;
         if (t_.conducting_die())
             limit = std::min(limit, conduction_factor * h2 * t_.die_density * t_.die_specific_heat / t_.die_conductivity);
-        else  // |sum_j V_j grad W| stays below 1/h: the interface term as a conduction over h
-            limit = std::min(limit, conduction_factor * c.h * c.rest_density * t_.melt.specific_heat / t_.heat_transfer_coefficient);
+        else  // a melt particle takes at most about two patches' worth: h_c over dp of its own
+            limit = std::min(limit, conduction_factor * c.spacing * c.rest_density * t_.melt.specific_heat / t_.heat_transfer_coefficient);
         dt_limit_ = limit;
+        if (!t_.conducting_die()) face_wet_ = filled_face_fraction<Kernel, D>(kernel_, c.spacing);
     }
 
     void declare_fields(Particles<D>& p) const override {
@@ -50,6 +51,7 @@ public:
         p.inlet.declare({"temperature", FieldType::f32, 1, FieldRole::derived, false, ""});
         p.inlet.declare({"volume", FieldType::f32, 1, FieldRole::derived, false, ""});
         p.wall.declare({"volume", FieldType::f32, 1, FieldRole::property, false, ""});
+        if (!t_.conducting_die()) p.wall.declare({"contact", FieldType::f32, 1, FieldRole::derived, false, ""});
         if (t_.conducting_die()) {
             p.wall.declare_integrated("enthalpy", 1, "enthalpy_rate", false);
             p.wall.declare({"temperature", FieldType::f32, 1, FieldRole::derived, true, ""});
@@ -80,6 +82,7 @@ public:
         const bool conducting = t_.conducting_die();
         const real h_c = real(t_.heat_transfer_coefficient), t_die = real(t_.die_temperature);
         for_each_particle(melt.size, [&](std::size_t i) { melt_rate[i] = 0; });
+        if (!conducting) face_contacts(p.wall, n, melt, die);
         for_each_particle_balanced(melt_targets, [&](std::size_t i) {
             ThermalSums<D, Pack> s{Pack(melt.temperature[i])};
             const Vec<D> x = melt.position[i];
@@ -91,10 +94,8 @@ public:
                 gather(s, i, x, kernel_, walls, melt_die_);
                 rate = total(s.conduction);
             } else {
-                gather(s, i, x, kernel_, walls, InterfaceArea{});
-                Vec<D> g;
-                for (int a = 0; a < D; ++a) g[a] = total(s.wall_side[a]);
-                rate = total(s.conduction) - 2 * h_c * norm(g) * (melt.temperature[i] - t_die);
+                gather(s, i, x, kernel_, walls, InterfaceExchange{});
+                rate = total(s.conduction) - total(s.exchange) * (melt.temperature[i] - t_die);
             }
             melt_rate[i] = rate / rho[i];
         });
@@ -155,11 +156,34 @@ private:
 
     ThermalView<D> die_state(ParticleGroup& w) const {
         ThermalView<D> v{w.size(), vector_field<D>(w, "position"), {}, w.scalar("volume")};
-        if (!t_.conducting_die()) return v;
+        if (!t_.conducting_die()) {
+            v.contact = w.scalar("contact");
+            return v;
+        }
         v.temperature = w.scalar("temperature");
         const ScalarRef e = w.scalar("enthalpy");
         for_each_particle(v.size, [&](std::size_t i) { v.temperature[i] = real(die_temperature(t_, e[i])); });
         return v;
+    }
+
+    // C_j of each particle of a held die's face (its first row: depth below 3/4 dp) with melt
+    // within reach (physics/heat_conduction.hpp); 0 elsewhere.
+    void face_contacts(ParticleGroup& w, const Neighbours<D>& n, const ThermalView<D>& melt, const ThermalView<D>& die) const {
+        const ScalarRef depth = w.scalar("wall_depth");
+        const Targets targets{die.size, halo_of(w)};
+        const double h_c = t_.heat_transfer_coefficient;
+        for_each_particle_balanced(die.size, [&](std::size_t j) {
+            die.contact[j] = 0;
+            if (targets.skips(j) || depth[j] >= real(0.75 * dp_) || !n.wall_near_fluid[n.wall.cell_of(die.position[j])]) return;
+            ThermalSums<D, Pack> s{Pack(0)};
+            gather(s, j, die.position[j], kernel_, Source<D, CellGrid<D>, ThermalView<D>>{n.fluid, melt.position, melt, false},
+                   FaceWetting{});
+            const double filled = total(s.filled);
+            if (filled <= 0) return;
+            const double area = die.volume[j] / dp_, wetting = std::min(1.0, 2 * filled / face_wet_);
+            die.contact[j] = real(h_c * area * wetting / filled);
+        });
+        refresh_halo(n.halo, w, {"contact"});
     }
 
     // The die's particles within a cell of heat: fluid within a support, or a neighbour cell
@@ -192,7 +216,8 @@ private:
     double rest_density_;
     double melt_enthalpy0_;
     MushyViscosity mushy_;
-    double h_, viscous_factor_;
+    double h_, dp_, viscous_factor_;
+    double face_wet_ = 1;  // F_wet of a held die's face (physics/heat_conduction.hpp)
     HeatConduction melt_melt_, melt_die_, die_die_;
     double dt_limit_ = std::numeric_limits<double>::infinity();
     ThermalView<D> melt_, inlet_;  // the state at t, from prepare()
