@@ -67,4 +67,17 @@ struct GridLayout {
     }
 };
 
+// Calls f(flat index) for each cell sharing a face with cell `flat` (4 in 2D, 6 in 3D; fewer
+// at the grid's edge), in a fixed order: -x, +x, -y, +y, -z, +z.
+template <int D, class F>
+void for_each_face_neighbour(const GridLayout<D>& g, std::size_t flat, F&& f) {
+    const typename GridLayout<D>::Index x = g.coords(flat);
+    for (int a = 0; a < D; ++a)
+        for (int step : {-1, 1}) {
+            auto y = x;
+            y[a] += step;
+            if (g.contains(y)) f(g.flat(y));
+        }
+}
+
 }  // namespace sphcast

@@ -54,7 +54,7 @@ std::vector<double> fill_times_for_vtk(const OccupancyGrid<D>& grid) {
 }  // namespace
 
 template <int D>
-std::string vti_document(const OccupancyGrid<D>& grid, double time) {
+std::string vti_document(const OccupancyGrid<D>& grid, double time, const std::vector<CellField>& extra) {
     const GridLayout<D>& g = grid.layout();
     const std::string whole = extent(counts_3d(g));
     AppendedData data;
@@ -70,6 +70,7 @@ std::string vti_document(const OccupancyGrid<D>& grid, double time) {
     xml += data.array("cavity", 1, grid.cavity_flags());
     xml += data.array("metal", 1, grid.metal_flags());
     xml += data.array("fill_time", 1, fill_times_for_vtk(grid));
+    for (const CellField& f : extra) xml += data.array(f.name.c_str(), 1, f.values);
     xml += "</CellData>\n</Piece>\n</ImageData>\n<AppendedData encoding=\"raw\">\n_";
     xml += data.bytes();
     xml += "\n</AppendedData>\n</VTKFile>\n";
@@ -77,13 +78,13 @@ std::string vti_document(const OccupancyGrid<D>& grid, double time) {
 }
 
 template <int D>
-void write_vti(const std::filesystem::path& path, const OccupancyGrid<D>& grid, double time) {
-    write_file_atomic(path, vti_document(grid, time));
+void write_vti(const std::filesystem::path& path, const OccupancyGrid<D>& grid, double time, const std::vector<CellField>& extra) {
+    write_file_atomic(path, vti_document(grid, time, extra));
 }
 
-template std::string vti_document<2>(const OccupancyGrid<2>&, double);
-template std::string vti_document<3>(const OccupancyGrid<3>&, double);
-template void write_vti<2>(const std::filesystem::path&, const OccupancyGrid<2>&, double);
-template void write_vti<3>(const std::filesystem::path&, const OccupancyGrid<3>&, double);
+template std::string vti_document<2>(const OccupancyGrid<2>&, double, const std::vector<CellField>&);
+template std::string vti_document<3>(const OccupancyGrid<3>&, double, const std::vector<CellField>&);
+template void write_vti<2>(const std::filesystem::path&, const OccupancyGrid<2>&, double, const std::vector<CellField>&);
+template void write_vti<3>(const std::filesystem::path&, const OccupancyGrid<3>&, double, const std::vector<CellField>&);
 
 }  // namespace sphcast

@@ -101,8 +101,9 @@ std::string snapshot_title(double time, double fill_fraction) {
     return text;
 }
 
-GridImage fill_time_image(const OccupancyGrid<2>& grid, const std::vector<std::vector<Vec<2, double>>>& outlines,
-                          const std::string& title) {
+GridImage cell_value_image(const OccupancyGrid<2>& grid, const std::vector<double>& values,
+                           const std::vector<std::vector<Vec<2, double>>>& outlines, const std::string& label,
+                           const std::string& title) {
     const GridLayout<2>& g = grid.layout();
     GridImage img;
     img.nx = g.counts[0];
@@ -110,12 +111,10 @@ GridImage fill_time_image(const OccupancyGrid<2>& grid, const std::vector<std::v
     img.origin = g.origin;
     img.cell = g.size;
     img.values.resize(grid.cell_count());
-    for (std::size_t k = 0; k < grid.cell_count(); ++k) {
-        const double t = grid.fill_time(k);
-        img.values[k] = !grid.cavity(k) ? std::nan("") : std::isfinite(t) ? 1e3 * t : GridImage::never_filled;
-    }
+    for (std::size_t k = 0; k < grid.cell_count(); ++k)
+        img.values[k] = !grid.cavity(k) ? std::nan("") : std::isnan(values[k]) ? GridImage::never_filled : values[k];
     img.outlines = outlines;
-    img.value_label = "fill time [ms]";
+    img.value_label = label;
     img.title = title;
     return img;
 }

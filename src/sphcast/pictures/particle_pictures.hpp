@@ -26,7 +26,9 @@ PlotFrame particle_frame(const Particles<D>& p, PictureField field, double dp,
 std::string snapshot_title(double time, double fill_fraction);
 
 // The first time each cavity cell held metal, in ms; 2D grids only.
-GridImage fill_time_image(const OccupancyGrid<2>& grid, const std::vector<std::vector<Vec<2, double>>>& outlines,
-                          const std::string& title);
+// A value per cavity cell (NaN: not filled, shown dark grey), e.g. the temperature at fill.
+GridImage cell_value_image(const OccupancyGrid<2>& grid, const std::vector<double>& values,
+                           const std::vector<std::vector<Vec<2, double>>>& outlines, const std::string& label,
+                           const std::string& title);
 
 }  // namespace sphcast

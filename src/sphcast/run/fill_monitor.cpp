@@ -8,18 +8,27 @@
 #include "sphcast/pictures/png.hpp"
 #include "sphcast/output/vti.hpp"
 #include "sphcast/output/voids_csv.hpp"
+#include "sphcast/output/cold_shuts_csv.hpp"
 
 namespace sphcast {
 
 template <int D>
-FillMonitor<D>::FillMonitor(const Case& c, const Cavity<D>& cavity)
+FillMonitor<D>::FillMonitor(const Case& c, const Cavity<D>& cavity, std::optional<Vec<D, double>> gate)
     : c_(c), cavity_(cavity), grid_(cavity.min, cavity.max, c.fill.cell_ratio * c.spacing, cavity.inside),
-      interval_(c.fill.interval > 0 ? c.fill.interval : 0.1 * c.output_interval), voids_(voids_table<D>()) {}
+      interval_(c.fill.interval > 0 ? c.fill.interval : 0.1 * c.output_interval), voids_(voids_table<D>()) {
+    if (!c.thermal.enabled) return;
+    // Fronts smaller than two kernel supports' worth of cells are spray, not fronts.
+    const double support_cells = 2 * c.h() / grid_.layout().size;
+    ThermalMapOptions o{c.thermal.liquidus, c.thermal.rigid_fraction, std::size_t(std::ceil(2 * std::pow(support_cells, D)))};
+    thermal_.emplace(grid_, o, gate);
+}
 
 template <int D>
 void FillMonitor<D>::maybe_sample(double time, const Particles<D>& p, bool force) {
     if (!force && time < next_) return;
+    const std::vector<std::uint8_t> before = thermal_ ? grid_.metal_flags() : std::vector<std::uint8_t>{};
     grid_.sample(time, p, c_.h());
+    if (thermal_) thermal_->sample(time, before, p, c_.h());
     last_sample_ = time;
     next_ = time + interval_;
     const double full = c_.fill.stop_fraction > 0 ? c_.fill.stop_fraction : 0.99;
@@ -31,32 +40,53 @@ void FillMonitor<D>::record_voids(double time) {
     add_void_rows<D>(voids_, time, grid_.voids());
 }
 
+// A value per cavity cell as a picture: the grid in 2D; in 3D the cells as depth-sorted discs,
+// seen like the snapshots (cells without a value left out).
 template <int D>
-void FillMonitor<D>::write(const std::filesystem::path& dir, bool pictures, int picture_width) const {
-    write_voids_csv(dir / "voids.csv", voids_);
-    write_vti(dir / "fill.vti", grid_, last_sample_);
-    if (!pictures) return;
+void FillMonitor<D>::write_cell_picture(const std::filesystem::path& file, const std::vector<double>& values,
+                                        const std::string& label, const std::string& title, int picture_width) const {
     PictureOptions o;
     o.width_px = picture_width;
     if constexpr (D == 2) {
-        write_grid_png(dir / "fill_time.png", fill_time_image(grid_, cavity_.outlines, "fill time (dark grey: not filled)"), o);
+        write_grid_png(file, cell_value_image(grid_, values, cavity_.outlines, label, title + " (dark grey: not filled)"), o);
     } else {
-        // The cavity cells as depth-sorted discs coloured by fill time, seen like the snapshots.
         std::vector<Vec<3, double>> centres;
-        std::vector<double> times;
+        std::vector<double> shown;
         for (std::size_t k = 0; k < grid_.cell_count(); ++k)
-            if (grid_.cavity(k) && std::isfinite(grid_.fill_time(k))) {
+            if (grid_.cavity(k) && std::isfinite(values[k])) {
                 centres.push_back(grid_.centre(k));
-                times.push_back(1e3 * grid_.fill_time(k));
+                shown.push_back(values[k]);
             }
         const OrthoView view = ortho_view(c_.view_direction, c_.view_up);
-        PlotFrame f = projected_frame(view, centres, times);
+        PlotFrame f = projected_frame(view, centres, shown);
         f.outlines = project_polylines(view, cavity_.outlines);
         f.disc_radius = 0.5 * grid_.layout().size;
-        f.value_label = "fill time [ms]";
-        f.title = "fill time (filled cells; unfilled cells left out)";
-        write_frame_png(dir / "fill_time.png", f, o);
+        f.value_label = label;
+        f.title = title + " (filled cells; unfilled cells left out)";
+        write_frame_png(file, f, o);
     }
+}
+
+template <int D>
+void FillMonitor<D>::write(const std::filesystem::path& dir, bool pictures, int picture_width) const {
+    write_voids_csv(dir / "voids.csv", voids_);
+    std::vector<CellField> extra;
+    if (thermal_) {
+        write_cold_shuts_csv<D>(dir / "cold_shuts.csv", thermal_->meetings(), c_.thermal.liquidus);
+        std::vector<double> freeze = thermal_->freeze_times();
+        for (double& t : freeze) t = std::isfinite(t) ? t : -1;
+        extra = {{"temperature_at_fill", thermal_->temperature_at_fill()},
+                 {"freeze_time", freeze},
+                 {"cold_shut_temperature", thermal_->cold_shut_temperatures()}};
+    }
+    write_vti(dir / "fill.vti", grid_, last_sample_, extra);
+    if (!pictures) return;
+    std::vector<double> ms(grid_.cell_count());
+    for (std::size_t k = 0; k < ms.size(); ++k) ms[k] = std::isfinite(grid_.fill_time(k)) ? 1e3 * grid_.fill_time(k) : std::nan("");
+    write_cell_picture(dir / "fill_time.png", ms, "fill time [ms]", "fill time", picture_width);
+    if (thermal_)
+        write_cell_picture(dir / "temperature_at_fill.png", thermal_->temperature_at_fill(), "temperature at fill [degC]",
+                           "metal temperature when each cell filled", picture_width);
 }
 
 template <int D>
@@ -77,6 +107,7 @@ void FillMonitor<D>::add_figures(std::map<std::string, double>& f) const {
     }
     f["trapped_voids"] = double(trapped);
     f["trapped_measure"] = trapped_measure;
+    if (thermal_) thermal_->add_figures(f);
 }
 
 template class FillMonitor<2>;

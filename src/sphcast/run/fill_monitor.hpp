@@ -1,12 +1,16 @@
 #pragma once
 // Watches the cavity during a run: samples the occupancy grid on its own clock (finer than
 // the snapshots, so fill times are sharp), and at each snapshot records the trapped-air
-// pockets. At the end: the fill-time map (VTI, and PNG in 2D), last-to-fill and void figures.
+// pockets. At the end: the fill-time map (VTI, and PNG in 2D), last-to-fill and void figures;
+// with heat transfer also the thermal map (analysis/thermal_map.hpp): temperature at fill,
+// cold shuts (cold_shuts.csv), misruns and the gate's freeze time.
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "sphcast/analysis/occupancy.hpp"
+#include "sphcast/analysis/thermal_map.hpp"
 #include "sphcast/case/case.hpp"
 #include "sphcast/core/archive.hpp"
 #include "sphcast/core/error.hpp"
@@ -19,7 +23,8 @@ namespace sphcast {
 template <int D>
 class FillMonitor {
 public:
-    FillMonitor(const Case& c, const Cavity<D>& cavity);
+    // gate: a point of the gate (the inlet's centre), for its freeze time.
+    FillMonitor(const Case& c, const Cavity<D>& cavity, std::optional<Vec<D, double>> gate = std::nullopt);
 
     // Samples when the fill clock is due (or when forced, e.g. at a snapshot).
     void maybe_sample(double time, const Particles<D>& p, bool force = false);
@@ -28,7 +33,8 @@ public:
     double fill_fraction() const { return grid_.fill_fraction(); }
     // Records the voids of the latest sample under `time`.
     void record_voids(double time);
-    // Writes voids.csv, fill.vti and (2D) fill_time.png into dir.
+    // Writes voids.csv, fill.vti and fill_time.png into dir; with heat transfer also
+    // cold_shuts.csv and temperature_at_fill.png.
     void write(const std::filesystem::path& dir, bool pictures, int picture_width) const;
     void add_figures(std::map<std::string, double>& figures) const;
     const OccupancyGrid<D>& grid() const { return grid_; }
@@ -51,6 +57,7 @@ public:
         a(last_sample_);
         a(time_full_);
         archive_rows(a, voids_);
+        if (thermal_) a(*thermal_);
     }
 
 private:
@@ -62,6 +69,10 @@ private:
     double last_sample_ = 0;
     CsvTable voids_;
     double time_full_ = -1;  // when analysis.fill.stop_fraction (or 99 %) was first reached
+    std::optional<ThermalMap<D>> thermal_;
+
+    void write_cell_picture(const std::filesystem::path& file, const std::vector<double>& values, const std::string& label,
+                            const std::string& title, int picture_width) const;
 };
 
 }  // namespace sphcast

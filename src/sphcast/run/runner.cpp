@@ -81,7 +81,8 @@ public:
     RunReport run() {
         CaseSetup<D> setup = build_case_setup<D>(c_);
         cavity_ = std::move(setup.cavity);
-        if (cavity_ && c_.fill.enabled) fill_.emplace(c_, *cavity_);
+        if (cavity_ && c_.fill.enabled)
+            fill_.emplace(c_, *cavity_, setup.inlet ? std::optional(setup.inlet->shape().centre) : std::nullopt);
         RunGuard<D> guard(c_, setup.particles);
         Models<D> models;
         if (!c_.probes.empty()) {

@@ -1,0 +1,119 @@
+#pragma once
+// Particles binned for gathers at fixed points (cell centres of the analysis grids): the
+// fluid fraction sum_j V_j W there, and Shepard averages of particle quantities.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "sphcast/analysis/grid_layout.hpp"
+#include "sphcast/core/vec.hpp"
+#include "sphcast/physics/kernel.hpp"
+
+namespace sphcast {
+
+// Particles binned by a counting sort into cells at least one kernel support wide, kept in
+// particle order within each bin, so a gather visits them in a fixed order.
+template <int D>
+class ParticleBins {
+public:
+    using Point = Vec<D, double>;
+
+    // values: any number of per-particle quantities, each as long as x, averaged by average_at.
+    ParticleBins(const GridLayout<D>& cells, double support, const std::vector<Vec<D>>& x,
+                 const std::vector<real>& volume, const std::vector<std::vector<real>>& values = {})
+        : support2_(support * support), q_(values.size()) {
+        bins_.size = std::max(support, cells.size);
+        for (int a = 0; a < D; ++a) {
+            // One bin of margin on each side: particles beyond it cannot reach a cell centre.
+            bins_.origin[a] = cells.origin[a] - bins_.size;
+            bins_.counts[a] = static_cast<int>(std::ceil(cells.counts[a] * cells.size / bins_.size)) + 2;
+        }
+        sort(x, volume, values);
+    }
+
+    // sum_j V_j W(x - x_j) over the particles within the support of x.
+    double fraction_at(const Point& x, const CubicSplineKernel<D>& w) const {
+        const auto home = bins_.cell_of(x);
+        double sum = 0;
+        for_each_neighbour_bin(home, [&](std::size_t b) {
+            for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
+                const double r2 = norm2(x_[k] - x);
+                if (r2 < support2_) sum += v_[k] * w.value(static_cast<real>(std::sqrt(r2)));
+            }
+        });
+        return sum;
+    }
+
+    // The Shepard average sum_j V_j W q_j / sum_j V_j W of each value at x; false where no
+    // particle is within reach.
+    bool average_at(const Point& x, const CubicSplineKernel<D>& w, std::vector<double>& out) const {
+        const auto home = bins_.cell_of(x);
+        double weight = 0;
+        out.assign(q_.size(), 0.0);
+        for_each_neighbour_bin(home, [&](std::size_t b) {
+            for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
+                const double r2 = norm2(x_[k] - x);
+                if (!(r2 < support2_)) continue;
+                const double vw = v_[k] * w.value(static_cast<real>(std::sqrt(r2)));
+                weight += vw;
+                for (std::size_t m = 0; m < q_.size(); ++m) out[m] += vw * q_[m][k];
+            }
+        });
+        if (!(weight > 0)) return false;
+        for (double& v : out) v /= weight;
+        return true;
+    }
+
+private:
+    void sort(const std::vector<Vec<D>>& x, const std::vector<real>& volume, const std::vector<std::vector<real>>& values) {
+        std::vector<std::size_t> bin(x.size(), none);
+        start_.assign(bins_.cell_count() + 1, 0);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            const auto c = bins_.cell_of(widened(x[i]));
+            if (!bins_.contains(c)) continue;
+            bin[i] = bins_.flat(c);
+            ++start_[bin[i] + 1];
+        }
+        for (std::size_t b = 0; b < bins_.cell_count(); ++b) start_[b + 1] += start_[b];
+        std::vector<std::size_t> next(start_.begin(), start_.end() - 1);
+        x_.resize(start_.back());
+        v_.resize(start_.back());
+        for (auto& q : q_) q.resize(start_.back());
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            if (bin[i] == none) continue;
+            const std::size_t k = next[bin[i]]++;
+            x_[k] = widened(x[i]);
+            v_[k] = volume[i];
+            for (std::size_t m = 0; m < q_.size(); ++m) q_[m][k] = values[m][i];
+        }
+    }
+
+    // Calls f(flat bin) for the 3^D bins around home that exist, in a fixed order.
+    template <typename F>
+    void for_each_neighbour_bin(const typename GridLayout<D>::Index& home, F&& f) const {
+        int n = 1;
+        for (int a = 0; a < D; ++a) n *= 3;
+        for (int k = 0; k < n; ++k) {
+            auto c = home;
+            for (int a = 0, r = k; a < D; ++a, r /= 3) c[a] += r % 3 - 1;
+            if (bins_.contains(c)) f(bins_.flat(c));
+        }
+    }
+
+    static Point widened(const Vec<D>& x) {
+        Point p;
+        for (int a = 0; a < D; ++a) p[a] = x[a];
+        return p;
+    }
+
+    static constexpr std::size_t none = static_cast<std::size_t>(-1);
+    GridLayout<D> bins_;
+    double support2_;
+    std::vector<std::size_t> start_;  // bin b holds entries [start_[b], start_[b + 1])
+    std::vector<Point> x_;
+    std::vector<double> v_;
+    std::vector<std::vector<double>> q_;
+};
+
+}  // namespace sphcast
