@@ -4,7 +4,9 @@
 //   dam_break_2d, dam_break_3d: the cases in cases/ at several resolutions, at the default
 //     smoothing length and at h = 1.73 dp (about 170 neighbours in 3D);
 //   peer_case: DualSPHysics' own dam break (bench/peer/ds_dambreak_3d.yaml, 170 k particles),
-//     with the paper's scheme and with numerics.scheme: modern;
+//     with the paper's scheme and with numerics.scheme: modern, and with heat transfer on
+//     (thermal=conducting: the die's walls conduct; thermal=held: h_c to a die held at its
+//     temperature) against off, at h = 1.3 dp;
 //   periodic_box: a fully periodic box of melt from 10 k to 10 M particles, all of them fluid,
 //     so the cost per particle-step shows whether a step is O(N).
 #include <benchmark/benchmark.h>
@@ -107,6 +109,17 @@ void register_all() {
                                                                                   "numerics.scheme=" + scheme}), threads);
                 })->Unit(benchmark::kMillisecond)->Iterations(10);
             }
+        }
+        // The cost of heat transfer: the same case and scheme without it, with a conducting die
+        // and with a die held behind an interface coefficient.
+        for (const std::string thermal : {"off", "conducting", "held"}) {
+            std::vector<std::string> sets{"numerics.scheme=paper"};
+            if (thermal != "off") sets.push_back("thermal.enabled=true");
+            if (thermal == "held") sets.push_back("thermal.die.heat_transfer_coefficient=1e4");
+            const std::string name = "peer_case/scheme=paper/h_over_dp=1.30/thermal=" + thermal + "/threads=" + std::to_string(threads);
+            benchmark::RegisterBenchmark(name.c_str(), [=](benchmark::State& st) {
+                run_steps<3>(st, case_file("bench/peer/ds_dambreak_3d.yaml", sets), threads);
+            })->Unit(benchmark::kMillisecond)->Iterations(10);
         }
         // 22^3 = 10.6 k, 47^3 = 104 k, 100^3 = 1 M, 215^3 = 9.9 M particles.
         for (int n : {22, 47, 100, 215}) {

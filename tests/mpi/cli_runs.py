@@ -122,6 +122,21 @@ with tempfile.TemporaryDirectory() as tmp:
         run(n if n > 1 else 0, ["run"] + jet[:1] + ["--out", str(tmp / f"jet{n}")] + jet[1:])
     same_bytes(tmp / "jet1", tmp / "jet2", "probes.csv")
 
+    # With heat transfer (a conducting die): the melt's and the die's enthalpy cross the
+    # processes with the flow; the temperature at fill, the fronts' meetings and the figures
+    # are one process's.
+    hot = ["--set", "thermal.enabled=true", "--set", "fluid.density=2380", "--set", "output.picture_field=temperature"]
+    for n in (1, 2):
+        run(n if n > 1 else 0, ["run", case, "--out", str(tmp / f"hot{n}")] + common + hot)
+    for name in ("series.csv", "fill.vti", "cold_shuts.csv", "temperature_at_fill.png", "snapshots.png"):
+        same_bytes(tmp / "hot1", tmp / "hot2", name)
+    one, two = summary_of(tmp / "hot1"), summary_of(tmp / "hot2")
+    for k in ("lowest_fill_temperature", "filled_above_liquidus", "cold_shuts"):
+        if two.get(k) != one.get(k):
+            failures.append(f"thermal S-channel on 2 processes: {k} = {two.get(k)}, one process {one.get(k)}")
+    print(f"thermal S-channel on 2 processes: lowest fill temperature {two.get('lowest_fill_temperature'):.2f} degC, "
+          f"{two.get('cold_shuts'):.0f} fronts met: as on one process")
+
     # More processes than a tiny case has particles: a clear error, not a hang.
     tiny = tmp / "tiny.yaml"
     tiny.write_text("dimension: 2\nparticles: {spacing: 0.01}\nfluid: {max_velocity: 2.0}\ntime: {end: 0.01, output_interval: 0.01}\n"

@@ -115,17 +115,8 @@ void OccupancyGrid<D>::sample(double time, const std::vector<Vec<D>>& positions,
 
 template <int D>
 void OccupancyGrid<D>::sample(double time, const Particles<D>& p, double h) {
-    std::vector<Vec<D>> x;
-    std::vector<real> volume;
-    for (const ParticleGroup* g : {&p.fluid, &p.inlet}) {
-        const float* mass = g->scalar_data("mass");
-        const float* density = g->scalar_data("density");
-        for (std::size_t i = 0; i < g->size(); ++i) {
-            x.push_back(vector_at<D>(*g, "position", i));
-            volume.push_back(mass[i] / density[i]);
-        }
-    }
-    sample(time, x, volume, h);
+    const MetalParticles<D> metal = metal_particles(p);
+    sample(time, metal.x, metal.volume, h);
 }
 
 template <int D>

@@ -6,7 +6,12 @@
 #include <cstddef>
 #include <vector>
 
+#include <cstdint>
+#include <numeric>
+#include <string>
+
 #include "sphcast/analysis/grid_layout.hpp"
+#include "sphcast/core/particles.hpp"
 #include "sphcast/core/vec.hpp"
 #include "sphcast/physics/kernel.hpp"
 
@@ -115,5 +120,37 @@ private:
     std::vector<double> v_;
     std::vector<std::vector<double>> q_;
 };
+
+// The particles that carry metal (the melt, then the inlet set), each group in id order, so a
+// sum over them does not depend on the order a run holds them in (a distributed run gathers
+// them by process): positions, volumes m / rho and the named fields (zero where a group has none).
+template <int D>
+struct MetalParticles {
+    std::vector<Vec<D>> x;
+    std::vector<real> volume;
+    std::vector<std::vector<real>> values;
+};
+
+template <int D>
+MetalParticles<D> metal_particles(const Particles<D>& p, const std::vector<std::string>& fields = {}) {
+    MetalParticles<D> out;
+    out.values.resize(fields.size());
+    for (const ParticleGroup* g : {&p.fluid, &p.inlet}) {
+        const std::uint32_t* id = integer_field<std::uint32_t>(*g, "id");
+        std::vector<std::size_t> order(g->size());
+        std::iota(order.begin(), order.end(), std::size_t(0));
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+        const float* mass = g->scalar_data("mass");
+        const float* density = g->scalar_data("density");
+        std::vector<const float*> q;
+        for (const std::string& f : fields) q.push_back(g->has(f) ? g->scalar_data(f) : nullptr);
+        for (std::size_t i : order) {
+            out.x.push_back(vector_at<D>(*g, "position", i));
+            out.volume.push_back(mass[i] / density[i]);
+            for (std::size_t k = 0; k < q.size(); ++k) out.values[k].push_back(q[k] ? q[k][i] : real(0));
+        }
+    }
+    return out;
+}
 
 }  // namespace sphcast

@@ -57,23 +57,9 @@ ThermalMap<D>::ThermalMap(const OccupancyGrid<D>& grid, const ThermalMapOptions&
 
 template <int D>
 void ThermalMap<D>::sample(double time, const std::vector<std::uint8_t>& before, const Particles<D>& p, double h) {
-    std::vector<Vec<D>> x;
-    std::vector<real> volume;
-    std::vector<std::vector<real>> q(2);  // temperature, solid fraction
-    for (const ParticleGroup* g : {&p.fluid, &p.inlet}) {
-        const float* mass = g->scalar_data("mass");
-        const float* density = g->scalar_data("density");
-        const float* t = g->scalar_data("temperature");
-        const float* fs = g->has("solid_fraction") ? g->scalar_data("solid_fraction") : nullptr;
-        for (std::size_t i = 0; i < g->size(); ++i) {
-            x.push_back(vector_at<D>(*g, "position", i));
-            volume.push_back(mass[i] / density[i]);
-            q[0].push_back(t[i]);
-            q[1].push_back(fs ? fs[i] : real(0));
-        }
-    }
+    const MetalParticles<D> metal = metal_particles(p, {"temperature", "solid_fraction"});
     const CubicSplineKernel<D> w(static_cast<real>(h));
-    const ParticleBins<D> bins(grid_.layout(), 2 * h, x, volume, q);
+    const ParticleBins<D> bins(grid_.layout(), 2 * h, metal.x, metal.volume, metal.values);
     const std::size_t n = grid_.cell_count();
     std::vector<double> temperature(n, none), solid(n, none);
     for_each_particle_balanced(n, [&](std::size_t c) {
