@@ -64,7 +64,7 @@ public:
 
     void declare_fields(Particles<2>& p) const override { p.fluid.declare_integrated("tracer", 1, "tracer_rate", true); }
 
-    double rates(Particles<2>& p, const Neighbours<2>& n, double) override {
+    double rates(Particles<2>& p, const Neighbours<2>& n, double, std::size_t) override {
         ParticleGroup& f = p.fluid;
         TracerView v{vector_field<2>(f, "position"), f.scalar("tracer"), f.scalar("mass"), f.scalar("density")};
         const ScalarRef rate = f.scalar("tracer_rate");

@@ -35,7 +35,7 @@ public:
 
     void declare_fields(Particles<D>&) const override {}
 
-    double rates(Particles<D>& p, const Neighbours<D>& n, double time) override {
+    double rates(Particles<D>& p, const Neighbours<D>& n, double time, std::size_t) override {
         std::vector<double> values;
         for (const Vec<D>& x : points_) values.push_back(probe_pressure<D>(p.fluid, n.fluid, kernel_, x));
         if (n.halo) {

@@ -39,6 +39,13 @@ public:
         else  // a melt particle takes at most about two patches' worth: h_c over dp of its own
             limit = std::min(limit, conduction_factor * c.spacing * c.rest_density * t_.melt.specific_heat / t_.heat_transfer_coefficient);
         dt_limit_ = limit;
+        // Heat moves slowly against sound: conduction is a hundred or a thousand acoustic steps
+        // from its stability limit in a casting. The thermal passes then run every `every_`
+        // steps (up to 10) with their rates times `every_`, while that many steps of the
+        // Courant limit (Eq. 14 with c0) stay within a quarter of the conduction limit; where
+        // the conduction limit sets the step (the validation cases), every step.
+        const double acoustic = c.time_step.cfl * c.h / c.sound_speed;
+        every_ = std::size_t(std::clamp(std::floor(0.25 * limit / acoustic), 1.0, 10.0));
         if (!t_.conducting_die()) face_wet_ = filled_face_fraction<Kernel, D>(kernel_, c.spacing);
     }
 
@@ -73,7 +80,14 @@ public:
         inlet_ = inlet_state(p.inlet);
     }
 
-    double rates(Particles<D>& p, const Neighbours<D>& n, double) override {
+    // Every `every_` steps, with the rates scaled by it (zero between).
+    double rates(Particles<D>& p, const Neighbours<D>& n, double, std::size_t step) override {
+        const double limit = std::min(dt_limit_, viscous_factor_ * viscous_time_step(h_, largest_viscosity_ / rest_density_));
+        if (step % every_ != 0) {
+            zero_rates(p);
+            hold_rigid(p.fluid);
+            return limit;
+        }
         if (t_.conducting_die()) refresh_halo(n.halo, p.wall, {"enthalpy"});
         const ThermalView<D> &melt = melt_, &inlet = inlet_, die = die_state(p.wall);
         const Targets melt_targets{melt.size, halo_of(p.fluid)};
@@ -97,11 +111,11 @@ public:
                 gather(s, i, x, kernel_, walls, InterfaceExchange{});
                 rate = total(s.conduction) - total(s.exchange) * (melt.temperature[i] - t_die);
             }
-            melt_rate[i] = rate / rho[i];
+            melt_rate[i] = real(every_) * rate / rho[i];
         });
         if (conducting) die_rates(p, n, melt, die);
         hold_rigid(p.fluid);
-        return std::min(dt_limit_, viscous_factor_ * viscous_time_step(h_, largest_viscosity_ / rest_density_));
+        return limit;
     }
 
 private:
@@ -189,6 +203,14 @@ private:
     // The die's particles within a cell of heat: fluid within a support, or a neighbour cell
     // holding die that has changed temperature. Elsewhere every neighbour is at the die's
     // initial temperature and the rate is exactly zero.
+    void zero_rates(Particles<D>& p) const {
+        for (ParticleGroup* g : {&p.fluid, &p.wall}) {
+            if (!g->has("enthalpy_rate")) continue;
+            const ScalarRef rate = g->scalar("enthalpy_rate");
+            for_each_particle(g->size(), [&](std::size_t i) { rate[i] = 0; });
+        }
+    }
+
     void die_rates(Particles<D>& p, const Neighbours<D>& n, const ThermalView<D>& melt, const ThermalView<D>& die) const {
         ParticleGroup& w = p.wall;
         const ScalarRef e = w.scalar("enthalpy"), rate = w.scalar("enthalpy_rate");
@@ -207,7 +229,7 @@ private:
             const Vec<D> x = die.position[i];
             gather(s, i, x, kernel_, Source<D, CellGrid<D>, ThermalView<D>>{n.fluid, melt.position, melt, false}, melt_die_);
             gather(s, i, x, kernel_, Source<D, CellGrid<D>, ThermalView<D>>{n.wall, die.position, die, true}, die_die_);
-            rate[i] = total(s.conduction) * rho_c;
+            rate[i] = real(every_) * total(s.conduction) * rho_c;
         });
     }
 
@@ -220,6 +242,7 @@ private:
     double face_wet_ = 1;  // F_wet of a held die's face (physics/heat_conduction.hpp)
     HeatConduction melt_melt_, melt_die_, die_die_;
     double dt_limit_ = std::numeric_limits<double>::infinity();
+    std::size_t every_ = 1;  // steps between thermal passes
     ThermalView<D> melt_, inlet_;  // the state at t, from prepare()
     double largest_viscosity_ = 0;
 };

@@ -24,9 +24,9 @@ public:
     // temperature-dependent viscosity).
     virtual void prepare(Particles<D>&) {}
     // Its rates at time t, after the scheme's passes have summed theirs (the state, the
-    // pressures and the neighbour search are those of time t); returns the largest time step
-    // its terms allow.
-    virtual double rates(Particles<D>& p, const Neighbours<D>& n, double time) = 0;
+    // pressures and the neighbour search are those of time t); `step` counts the steps before
+    // this one. Returns the largest time step its terms allow.
+    virtual double rates(Particles<D>& p, const Neighbours<D>& n, double time, std::size_t step) = 0;
 };
 
 template <int D>

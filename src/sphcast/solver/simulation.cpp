@@ -101,7 +101,7 @@ void Simulation<D>::step(double t_limit) {
         limits.density_deviation = dist_->max(limits.density_deviation);
     }
     double model_limit = std::numeric_limits<double>::infinity();
-    for (const auto& m : models_) model_limit = std::min(model_limit, m->rates(p_, nb_, time_));
+    for (const auto& m : models_) model_limit = std::min(model_limit, m->rates(p_, nb_, time_, steps_));
     if (dist_ && !models_.empty()) model_limit = dist_->min(model_limit);
     density_deviation_ = limits.density_deviation;
     max_density_deviation_ = std::max(max_density_deviation_, density_deviation_);
