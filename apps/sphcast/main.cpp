@@ -40,7 +40,8 @@ usage:
 
 run writes into DIR (default: out/<case name>): case.yaml (the resolved case), series.csv,
 summary.json and particles/*.vtu indexed by particles.pvd (open it in ParaView); with a die
-drawing also pictures/*.png, snapshots.png, fill_time.png, fill.vti and voids.csv.
+drawing also pictures/*.png, snapshots.png, fill_time.png, fill.vti and voids.csv, and with heat
+transfer (thermal.enabled) temperature_at_fill.png and cold_shuts.csv.
 An output folder that holds an earlier run is refused unless --overwrite is given.
 --checkpoint-every X writes DIR/checkpoint.bin every X simulated seconds (e.g. 0.01) or every
 X of wall-clock time (30s, 10min, 2h). Ctrl-C (SIGINT) or SIGTERM stops a run after its current

@@ -139,13 +139,9 @@ struct Contact {
 
 SolverConfig contact_config(const Strip& s, const Contact& k, double solidus, double liquidus, double latent) {
     SolverConfig c = strip_config(s, k.rho1);
-    c.thermal.melt = {k.c1, solidus, liquidus, latent};
-    c.thermal.melt_conductivity = k.k1;
-    c.thermal.pour_temperature = k.T1;
-    c.thermal.die_temperature = k.T2;
-    c.thermal.die_density = k.rho2;
-    c.thermal.die_specific_heat = k.c2;
-    c.thermal.die_conductivity = k.k2;
+    c.thermal = {.enabled = true, .melt = {k.c1, solidus, liquidus, latent}, .melt_conductivity = k.k1,
+                 .pour_temperature = k.T1, .die_temperature = k.T2, .die_density = k.rho2, .die_specific_heat = k.c2,
+                 .die_conductivity = k.k2};
     return c;
 }
 

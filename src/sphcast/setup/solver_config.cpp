@@ -30,16 +30,16 @@ SolverConfig solver_config_of(const Case& c) {
     for (const BoxSpec& b : c.outlets) s.outlets.push_back({b.min, b.max});
     s.start_time = c.start_time;
     const ThermalSpec& t = c.thermal;
-    s.thermal.enabled = t.enabled;
-    s.thermal.melt = {t.specific_heat, t.solidus, t.liquidus, t.latent_heat};
-    s.thermal.melt_conductivity = t.conductivity;
-    s.thermal.pour_temperature = t.pour_temperature;
-    s.thermal.die_temperature = t.die_temperature;
-    s.thermal.die_density = t.die_density;
-    s.thermal.die_specific_heat = t.die_specific_heat;
-    s.thermal.die_conductivity = t.die_conductivity;
-    s.thermal.heat_transfer_coefficient = t.heat_transfer_coefficient;
-    s.thermal.rigid_fraction = t.rigid_fraction;
+    s.thermal = {.enabled = t.enabled,
+                 .melt = {t.specific_heat, t.solidus, t.liquidus, t.latent_heat},
+                 .melt_conductivity = t.conductivity,
+                 .pour_temperature = t.pour_temperature,
+                 .die_temperature = t.die_temperature,
+                 .die_density = t.die_density,
+                 .die_specific_heat = t.die_specific_heat,
+                 .die_conductivity = t.die_conductivity,
+                 .heat_transfer_coefficient = t.heat_transfer_coefficient,
+                 .rigid_fraction = t.rigid_fraction};
     return s;
 }
 
