@@ -362,6 +362,17 @@ TEST(CaseReaderErrors, ThermalKeys) {
         {minimal + on + "  die:\n    heat_transfer_coefficient: 5000\n    conductivity: 28", "bad.yaml:17:19",
          "thermal.die.conductivity", "is given together with thermal.die.heat_transfer_coefficient",
          "set heat_transfer_coefficient to 0 for a conducting die"},
+        {minimal + on + "  melt:\n    fraction_temperatures: [540, 577, 595]\n    liquid_fractions: [0, 1]", "bad.yaml:16:28",
+         "thermal.melt.fraction_temperatures", "needs as many entries as thermal.melt.liquid_fractions, at least two (got 3 temperatures and 2 fractions)",
+         "liquid_fractions: [0, 0.5, 1]"},
+        {minimal + on + "  melt:\n    fraction_temperatures: [540, 530, 595]\n    liquid_fractions: [0, 0.5, 1]", "bad.yaml:16:34",
+         "thermal.melt.fraction_temperatures", "must rise (got 530 after 540)", "from the solidus up to the liquidus"},
+        {minimal + on + "  melt:\n    fraction_temperatures: [540, 577, 595]\n    liquid_fractions: [0, 0.6, 0.5]", "bad.yaml:17:32",
+         "thermal.melt.liquid_fractions", "must not fall as the temperature rises (got 0.5 after 0.6)", "non-decreasing"},
+        {minimal + on + "  melt:\n    fraction_temperatures: [540, 595]\n    liquid_fractions: [0.1, 1]", "bad.yaml:17:23",
+         "thermal.melt.liquid_fractions", "must run from 0 (at the solidus) to 1 (at the liquidus) (got 0.1 ... 1)", "with 0"},
+        {minimal + on + "  melt:\n    solidus: 540\n    fraction_temperatures: [540, 595]\n    liquid_fractions: [0, 1]",
+         "bad.yaml:16:14", "thermal.melt.solidus", "is given together with thermal.melt.fraction_temperatures", "Remove it"},
         {minimal + "output:\n  picture_field: temperature", "bad.yaml:14:18", "output.picture_field",
          "'temperature' needs heat transfer, but thermal.enabled is false", "Set 'thermal.enabled: true'"},
     });
@@ -369,6 +380,12 @@ TEST(CaseReaderErrors, ThermalKeys) {
     const Case held = read_case_text(minimal + on + "  die:\n    heat_transfer_coefficient: 5000\n    temperature: 180", "ok.yaml");
     EXPECT_EQ(held.thermal.die_temperature, 180.0);
     EXPECT_EQ(read_case_text(case_to_yaml(held), "ok.yaml"), held);
+    // A table's ends are the solidus and the liquidus.
+    const Case table = read_case_text(minimal + on + "  melt:\n    fraction_temperatures: [540, 577, 600]\n    liquid_fractions: [0, 0.5, 1]",
+                                      "ok.yaml");
+    EXPECT_EQ(table.thermal.solidus, 540.0);
+    EXPECT_EQ(table.thermal.liquidus, 600.0);
+    EXPECT_EQ(read_case_text(case_to_yaml(table), "ok.yaml"), table);
 }
 
 TEST(CaseReaderErrors, WrongType) {

@@ -208,25 +208,30 @@ TEST(HeatTransfer, MeltAgainstASteelDieHoldsTheCarslawJaegerInterface) {
     EXPECT_LT(largest_speed(sim.particles().fluid), 1e-6);  // the walls' Eq. 9 at float distances
 }
 
-// The same contact with an A380-type freezing range (540-595 degC, 389 kJ/kg): the melt by the
-// interface freezes, and the enthalpy of melt and die together stays what it was.
+// The same contact with an A380-type freezing range (540-595 degC, 389 kJ/kg), linear and as a
+// table: the melt by the interface freezes, and the enthalpy of melt and die together stays
+// what it was.
 TEST(HeatTransfer, EnthalpyOfMeltAndDieIsConservedWhileTheMeltFreezes) {
     const Contact k;
     const Strip s{0.5e-3, 80, 80};
-    Simulation<2> sim = strip_run(contact_config(s, k, 540, 595, 389e3), s);
-    run_to(sim, 0.5);
-    const ParticleGroup& f = sim.particles().fluid;
-    double solid = 0;
-    for (std::size_t i = 0; i < f.size(); ++i) solid += f.scalar_data("solid_fraction")[i];
-    const double moved = die_heat(sim, s), total = moved + melt_heat(sim, s);
-    // What the melt holds above 0 degC, per unit area of an interface: the scale of a float's round-off.
-    const double held = k.rho1 * (s.melt * s.dp / 2) * (k.c1 * k.T1 + 389e3);
-    std::printf("after 0.5 s: %.1f of %zu melt particles' worth solid, heat into the die %.4g J/m^2, total change %.3g J/m^2 "
-                "(%.2g of it, %.2g of the melt's enthalpy)\n",
-                solid, f.size(), moved, total, total / moved, total / held);
-    EXPECT_GT(solid, 2.0 * s.across);  // at least two columns froze
-    EXPECT_LT(std::abs(total), 2e-5 * moved);
-    EXPECT_LT(std::abs(total), 1e-6 * held);
+    for (bool table : {false, true}) {
+        SolverConfig c = contact_config(s, k, 540, 595, 389e3);
+        if (table) c.thermal.melt.liquid_fraction_table = {{540, 0}, {560, 0.1}, {577, 0.5}, {595, 1}};
+        Simulation<2> sim = strip_run(c, s);
+        run_to(sim, 0.5);
+        const ParticleGroup& f = sim.particles().fluid;
+        double solid = 0;
+        for (std::size_t i = 0; i < f.size(); ++i) solid += f.scalar_data("solid_fraction")[i];
+        const double moved = die_heat(sim, s), total = moved + melt_heat(sim, s);
+        // What the melt holds above 0 degC, per unit area of an interface: the scale of a float's round-off.
+        const double held = k.rho1 * (s.melt * s.dp / 2) * (k.c1 * k.T1 + 389e3);
+        std::printf("%s: after 0.5 s %.1f of %zu melt particles' worth solid, heat into the die %.4g J/m^2, total change "
+                    "%.3g J/m^2 (%.2g of it, %.2g of the melt's enthalpy)\n",
+                    table ? "table" : "linear", solid, f.size(), moved, total, total / moved, total / held);
+        EXPECT_GT(solid, 2.0 * s.across);  // at least two columns froze
+        EXPECT_LT(std::abs(total), 2e-5 * moved);
+        EXPECT_LT(std::abs(total), 1e-6 * held);
+    }
 }
 
 // --- 3. One-phase Stefan problem ------------------------------------------------------------

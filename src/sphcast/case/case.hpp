@@ -103,6 +103,8 @@ struct ThermalSpec {
     double conductivity = 95;                   // W/(m K)
     double pour_temperature = 680;              // degC
     double rigid_fraction = 0.5;                // solid fraction at which the melt stops
+    std::vector<double> fraction_temperatures;  // a table f_l(T): its temperatures, rising [degC]
+    std::vector<double> liquid_fractions;       // and f_l there, 0 ... 1; empty: linear
     double die_temperature = 200;               // degC
     double die_density = 7800;                  // kg/m^3
     double die_specific_heat = 460;             // J/(kg K)

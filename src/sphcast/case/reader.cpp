@@ -511,7 +511,7 @@ private:
     }
 
     // Checks that tie keys together, once every key has its value.
-    void check_relations() const {
+    void check_relations() {
         check_times();
         check_wall_exponents();
         check_domain();
@@ -535,13 +535,17 @@ private:
     }
 
     // Thermal keys mean something only with thermal.enabled; a held die has no properties of its own.
-    void check_thermal() const {
-        const ThermalSpec& t = case_.thermal;
+    void check_thermal() {
+        ThermalSpec& t = case_.thermal;
         for (const auto& [path, given] : given_) {
             if (!key_ignored(case_, path)) continue;
             if (!t.enabled)
                 fail(given.where, path, "is given, but thermal.enabled is false, so it would be ignored",
                      "Set 'thermal.enabled: true' to simulate heat transfer, or remove the thermal keys.");
+            if (path.starts_with("thermal.melt."))
+                fail(given.where, path, "is given together with thermal.melt.fraction_temperatures, whose first and last "
+                     "temperatures are the solidus and the liquidus",
+                     "Remove it, or remove the table to freeze linearly between solidus and liquidus.");
             fail(given.where, path,
                  "is given together with thermal.die.heat_transfer_coefficient, which holds the die at its "
                  "temperature (it does not conduct)",
@@ -552,10 +556,45 @@ private:
             fail(where_given("output.picture_field"), "output.picture_field",
                  "'temperature' needs heat transfer, but thermal.enabled is false",
                  "Set 'thermal.enabled: true', or colour by pressure or speed.");
-        if (t.enabled && t.solidus > t.liquidus)
+        if (!t.enabled) return;
+        check_fraction_table();
+        if (t.solidus > t.liquidus)
             fail(where_given("thermal.melt.solidus"), "thermal.melt.solidus",
                  "is above thermal.melt.liquidus (" + format_number(t.solidus) + " > " + format_number(t.liquidus) + ")",
                  "The solidus is the lower end of the freezing range: give solidus <= liquidus.");
+    }
+
+    // A liquid-fraction table: temperatures rising, fractions from 0 to 1 never falling; its
+    // ends become the solidus and the liquidus.
+    void check_fraction_table() {
+        ThermalSpec& t = case_.thermal;
+        const std::vector<double>&T = t.fraction_temperatures, &f = t.liquid_fractions;
+        if (T.empty() && f.empty()) return;
+        const char* temperatures = "thermal.melt.fraction_temperatures";
+        const char* fractions = "thermal.melt.liquid_fractions";
+        if (T.size() != f.size() || T.size() < 2)
+            fail(where_given(T.empty() ? fractions : temperatures), T.empty() ? fractions : temperatures,
+                 "needs as many entries as " + std::string(T.empty() ? temperatures : fractions) + ", at least two (got " +
+                     std::to_string(T.size()) + " temperatures and " + std::to_string(f.size()) + " fractions)",
+                 "Give the liquid fraction at each temperature, e.g. 'fraction_temperatures: [540, 577, 595]' with "
+                 "'liquid_fractions: [0, 0.5, 1]'.");
+        for (std::size_t i = 1; i < T.size(); ++i)
+            if (!(T[i] > T[i - 1]))
+                fail(where_given(temperatures, i), temperatures,
+                     "must rise (got " + format_number(T[i]) + " after " + format_number(T[i - 1]) + ")",
+                     "List the temperatures from the solidus up to the liquidus.");
+        for (std::size_t i = 1; i < f.size(); ++i)
+            if (f[i] < f[i - 1])
+                fail(where_given(fractions, i), fractions,
+                     "must not fall as the temperature rises (got " + format_number(f[i]) + " after " + format_number(f[i - 1]) + ")",
+                     "Melt only gains liquid as it heats: give non-decreasing fractions.");
+        if (f.front() != 0 || f.back() != 1)
+            fail(where_given(fractions), fractions,
+                 "must run from 0 (at the solidus) to 1 (at the liquidus) (got " + format_number(f.front()) + " ... " +
+                     format_number(f.back()) + ")",
+                 "Start the table at the solidus with 0 and end it at the liquidus with 1.");
+        t.solidus = T.front();
+        t.liquidus = T.back();
     }
 
     // The drawing's format must suit the dimension: DXF outlines in 2D, CAD solids in 3D.

@@ -309,6 +309,15 @@ std::vector<CaseKey> make_table() {
         {.path = "thermal.melt.solidus", .type = number, .default_yaml = "540", .unit = "degC",
          .doc = "Solidus, at most the liquidus; the liquid fraction is linear between them (A380: 540).",
          .field = SPHCAST_FIELD(c.thermal.solidus)},
+        {.path = "thermal.melt.fraction_temperatures", .type = number_list, .default_yaml = "[]", .unit = "degC",
+         .doc = "With thermal.melt.liquid_fractions, the liquid fraction as a table instead of linear: rising "
+                "temperatures from the solidus to the liquidus (then give neither of those keys).",
+         .field = SPHCAST_FIELD(c.thermal.fraction_temperatures)},
+        {.path = "thermal.melt.liquid_fractions", .type = number_list, .default_yaml = "[]", .min = at_least(0),
+         .max = at_most(1),
+         .doc = "The liquid fraction at each of thermal.melt.fraction_temperatures: 0 at the first, 1 at the last, "
+                "never falling; linear between.",
+         .field = SPHCAST_FIELD(c.thermal.liquid_fractions)},
         {.path = "thermal.melt.latent_heat", .type = number, .default_yaml = "389e3", .min = at_least(0),
          .unit = "J/kg", .doc = "Latent heat of fusion, released between liquidus and solidus.",
          .field = SPHCAST_FIELD(c.thermal.latent_heat)},
@@ -479,6 +488,8 @@ bool in_range(const CaseKey& key, double value) {
 bool key_ignored(const Case& c, std::string_view path) {
     if (!path.starts_with("thermal.") || path == "thermal.enabled") return false;
     if (!c.thermal.enabled) return true;
+    if (!c.thermal.fraction_temperatures.empty() && (path == "thermal.melt.solidus" || path == "thermal.melt.liquidus"))
+        return true;
     return c.thermal.heat_transfer_coefficient > 0 &&
            (path == "thermal.die.density" || path == "thermal.die.specific_heat" || path == "thermal.die.conductivity");
 }

@@ -75,7 +75,8 @@ std::string describe_range(const CaseKey& key);    // "> 0", "[1, 3]"; empty whe
 bool in_range(const CaseKey& key, double value);    // false for NaN
 
 // Keys whose value another key makes meaningless: the thermal keys while thermal.enabled is
-// false, the die's properties while the die is held behind a heat_transfer_coefficient. The
+// false, solidus and liquidus beside a liquid-fraction table (its ends are they), the die's
+// properties while the die is held behind a heat_transfer_coefficient. The
 // reader refuses them when given; case_to_yaml leaves them out.
 bool key_ignored(const Case& c, std::string_view path);
 

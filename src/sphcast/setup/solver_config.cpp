@@ -40,6 +40,8 @@ SolverConfig solver_config_of(const Case& c) {
                  .die_conductivity = t.die_conductivity,
                  .heat_transfer_coefficient = t.heat_transfer_coefficient,
                  .rigid_fraction = t.rigid_fraction};
+    for (std::size_t k = 0; k < t.fraction_temperatures.size(); ++k)
+        s.thermal.melt.liquid_fraction_table.push_back({t.fraction_temperatures[k], t.liquid_fractions[k]});
     return s;
 }
 
