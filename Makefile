@@ -7,8 +7,9 @@ DEMO_OUT ?= out/demo
 
 SANITIZE_BUILD ?= build-sanitize
 # The unit tests only: the validation runs take minutes even unsanitized, and a timing
-# bound means nothing under the sanitizers.
-SANITIZE_FILTER ?= -Validation*:HydrostaticWalls*:PressureProbes*:SChannel*:InletChannel*:Fill3D*:Soak*:ProgressCli*
+# bound means nothing under the sanitizers. Of the heat-transfer checks the three short ones
+# stay (slab, contact, energy), so the thermal model runs sanitized.
+SANITIZE_FILTER ?= -Validation*:HydrostaticWalls*:PressureProbes*:SChannel*:InletChannel*:Fill3D*:Soak*:ProgressCli*:HeatTransfer.Stefan*:HeatTransfer.Fluidity*:HeatTransfer.HeldDie*:HeatTransfer.SlabConverges*
 FUZZ_SECONDS ?= 60
 
 .PHONY: deps build demo test sanitize fuzz bench bench-mpi bench-peer clean
