@@ -66,18 +66,22 @@ public:
     }
 
     // The melt starts at the pour temperature and the die at its own (enthalpy 0); a wall
-    // particle's volume is its mass at the melt's rest density, as the set-up gave it.
-    void initialise(Particles<D>& p) const override {
+    // particle's volume is its mass at the melt's rest density, as the set-up gave it. The
+    // derived fields too, for the snapshot of the start.
+    void initialise(Particles<D>& p) override {
         ParticleGroup& w = p.wall;
         const ScalarRef volume = w.scalar("volume");
         const float* mass = w.scalar_data("mass");
         for (std::size_t i = 0; i < w.size(); ++i) volume[i] = real(mass[i] / rest_density_);
+        prepare(p);
     }
 
-    // T, solid fraction, volume and viscosity of the state at t, for the flow's passes too.
+    // T, solid fraction, volume and viscosity of the state at t, for the flow's passes too (and
+    // the die's temperature, so every snapshot shows the state it was written at).
     void prepare(Particles<D>& p) override {
         melt_ = melt_state(p.fluid);
         inlet_ = inlet_state(p.inlet);
+        die_ = die_state(p.wall);
     }
 
     // Every `every_` steps, with the rates scaled by it (zero between).
@@ -88,8 +92,11 @@ public:
             hold_rigid(p.fluid);
             return limit;
         }
-        if (t_.conducting_die()) refresh_halo(n.halo, p.wall, {"enthalpy"});
-        const ThermalView<D> &melt = melt_, &inlet = inlet_, die = die_state(p.wall);
+        if (t_.conducting_die()) {
+            refresh_halo(n.halo, p.wall, {"enthalpy"});
+            die_ = die_state(p.wall);  // the ghost copies' from their owners'
+        }
+        const ThermalView<D> &melt = melt_, &inlet = inlet_, &die = die_;
         const Targets melt_targets{melt.size, halo_of(p.fluid)};
         const ScalarRef melt_rate = p.fluid.scalar("enthalpy_rate");
         const ScalarRef rho = p.fluid.scalar("density");
@@ -243,7 +250,7 @@ private:
     HeatConduction melt_melt_, melt_die_, die_die_;
     double dt_limit_ = std::numeric_limits<double>::infinity();
     std::size_t every_ = 1;  // steps between thermal passes
-    ThermalView<D> melt_, inlet_;  // the state at t, from prepare()
+    ThermalView<D> melt_, inlet_, die_;  // the state at t, from prepare()
     double largest_viscosity_ = 0;
 };
 

@@ -19,7 +19,7 @@ public:
     // The fields the model's terms read and write, declared on each group.
     virtual void declare_fields(Particles<D>& p) const = 0;
     // Its fields' values at the start of a run (a checkpoint's, when resuming, replace them).
-    virtual void initialise(Particles<D>&) const {}
+    virtual void initialise(Particles<D>&) {}
     // Its derived fields at time t, before the scheme's passes, which may read them (a
     // temperature-dependent viscosity).
     virtual void prepare(Particles<D>&) {}
