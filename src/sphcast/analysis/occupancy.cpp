@@ -96,13 +96,17 @@ void OccupancyGrid<D>::update_full_fraction(double h) {
 template <int D>
 void OccupancyGrid<D>::sample(double time, const std::vector<Vec<D>>& positions, const std::vector<real>& volumes,
                               double h) {
-    if (!(h > 0)) throw InputError("occupancy sample: smoothing length must be > 0, got " + std::to_string(h));
     if (volumes.size() != positions.size())
         throw InputError("occupancy sample: " + std::to_string(volumes.size()) + " volumes for " +
                          std::to_string(positions.size()) + " positions");
+    sample(time, ParticleBins<D>(layout_, 2 * h, positions, volumes), h);
+}
+
+template <int D>
+void OccupancyGrid<D>::sample(double time, const ParticleBins<D>& bins, double h) {
+    if (!(h > 0)) throw InputError("occupancy sample: smoothing length must be > 0, got " + std::to_string(h));
     update_full_fraction(h);
     const CubicSplineKernel<D> w(static_cast<real>(h));
-    const ParticleBins<D> bins(layout_, 2 * h, positions, volumes);
     for_each_particle_balanced(cavity_list_.size(), [&](std::size_t k) {
         const std::size_t c = cavity_list_[k];
         const bool full = bins.fraction_at(centre(c), w) >= metal_threshold * full_fraction_[k];

@@ -18,6 +18,9 @@
 
 namespace sphcast {
 
+template <int D>
+class ParticleBins;
+
 // fill_time of a cell that has never held metal; sorts after every real time.
 inline constexpr double never_filled = std::numeric_limits<double>::infinity();
 
@@ -61,6 +64,8 @@ public:
 
     // The same for the particles that carry metal (fluid and inlet_virtual), V = m / density.
     void sample(double time, const Particles<D>& p, double h);
+    // The same for particles already binned on this grid's layout with support 2 h.
+    void sample(double time, const ParticleBins<D>& bins, double h);
 
     const GridLayout<D>& layout() const { return layout_; }
     std::size_t cell_count() const { return layout_.cell_count(); }

@@ -57,9 +57,13 @@ ThermalMap<D>::ThermalMap(const OccupancyGrid<D>& grid, const ThermalMapOptions&
 
 template <int D>
 void ThermalMap<D>::sample(double time, const std::vector<std::uint8_t>& before, const Particles<D>& p, double h) {
-    const MetalParticles<D> metal = metal_particles(p, {"temperature", "solid_fraction"});
+    const MetalParticles<D> metal = metal_particles(p, fields());
+    sample(time, before, ParticleBins<D>(grid_.layout(), 2 * h, metal.x, metal.volume, metal.values), h);
+}
+
+template <int D>
+void ThermalMap<D>::sample(double time, const std::vector<std::uint8_t>& before, const ParticleBins<D>& bins, double h) {
     const CubicSplineKernel<D> w(static_cast<real>(h));
-    const ParticleBins<D> bins(grid_.layout(), 2 * h, metal.x, metal.volume, metal.values);
     const std::size_t n = grid_.cell_count();
     std::vector<double> temperature(n, none), solid(n, none);
     for_each_particle_balanced(n, [&](std::size_t c) {

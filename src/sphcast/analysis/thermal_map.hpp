@@ -56,6 +56,10 @@ public:
     // fluid and inlet particles (Shepard averages at the cell centres), new fills, freezes and
     // meetings of fronts. `before` is the metal flags of the grid's previous sample.
     void sample(double time, const std::vector<std::uint8_t>& before, const Particles<D>& p, double h);
+    // The same for the metal particles binned on the grid's layout with support 2 h, carrying
+    // the values of fields() in that order.
+    void sample(double time, const std::vector<std::uint8_t>& before, const ParticleBins<D>& bins, double h);
+    static std::vector<std::string> fields() { return {"temperature", "solid_fraction"}; }
 
     const std::vector<double>& temperature_at_fill() const { return fill_temperature_; }  // NaN: not filled
     const std::vector<double>& freeze_times() const { return freeze_time_; }               // inf: never

@@ -259,6 +259,21 @@ T* integer_field(ParticleGroup& g, std::string_view name) { return g.column(g.id
 template <class T>
 const T* integer_field(const ParticleGroup& g, std::string_view name) { return g.column(g.id(name)).as<T>(); }
 
+// The ghost copies' markers (field "halo", 1 on a copy of another process's particle; see
+// solver/distribution.hpp), or null where the group has none (a serial run).
+inline const std::uint8_t* halo_markers(const ParticleGroup& g) {
+    return g.has("halo") ? integer_field<std::uint8_t>(g, "halo") : nullptr;
+}
+
+// The particles of g that are its own, not ghost copies.
+inline std::size_t owned_count(const ParticleGroup& g) {
+    const std::uint8_t* halo = halo_markers(g);
+    std::size_t n = g.size();
+    if (halo)
+        for (std::size_t i = 0; i < g.size(); ++i) n -= halo[i];
+    return n;
+}
+
 // One particle's vector field, read from a const group (outputs, analysis).
 template <int D>
 Vec<D> vector_at(const ParticleGroup& g, std::string_view name, std::size_t i) {

@@ -196,23 +196,12 @@ double Decomposition<D>::reduce(double v, MPI_Op op) const {
 // The melt and the walls this process owns, weighted.
 template <int D>
 double Decomposition<D>::work(const Particles<D>& p) const {
-    auto owned = [](const ParticleGroup& g) {
-        const std::uint8_t* halo = integer_field<std::uint8_t>(g, "halo");
-        std::size_t n = 0;
-        for (std::size_t i = 0; i < g.size(); ++i) n += !halo[i];
-        return double(n);
-    };
-    return cost_scale_ * (owned(p.fluid) + options_.wall_weight * owned(p.wall));
+    return cost_scale_ * (double(owned_count(p.fluid)) + options_.wall_weight * double(owned_count(p.wall)));
 }
 
 template <int D>
 std::size_t Decomposition<D>::owned(const Particles<D>& p) const {
-    std::size_t n = rank_ == 0 ? p.inlet.size() : 0;
-    for (const ParticleGroup* g : {&p.fluid, &p.wall}) {
-        const std::uint8_t* halo = integer_field<std::uint8_t>(*g, "halo");
-        for (std::size_t i = 0; i < g->size(); ++i) n += !halo[i];
-    }
-    return n;
+    return (rank_ == 0 ? p.inlet.size() : 0) + owned_count(p.fluid) + owned_count(p.wall);
 }
 
 template <int D>
@@ -390,17 +379,7 @@ void Decomposition<D>::drop_ghosts(ParticleGroup& g, GroupHalo& h) {
 template <int D>
 void Decomposition<D>::start(Particles<D>& p, real support) {
     // Every process holds the whole set-up: the walls' lattice is the serial one.
-    const VectorRef<D> w = vector_field<D>(p.wall, "position");
-    wall_lattice_.count = p.wall.size();
-    for (int a = 0; a < D; ++a) {
-        wall_lattice_.lo[a] = std::numeric_limits<real>::max();
-        wall_lattice_.hi[a] = -wall_lattice_.lo[a];
-        for (std::size_t i = 0; i < p.wall.size(); ++i) {
-            wall_lattice_.lo[a] = std::min(wall_lattice_.lo[a], w.c[a][i]);
-            wall_lattice_.hi[a] = std::max(wall_lattice_.hi[a], w.c[a][i]);
-        }
-    }
-    if (p.wall.empty()) wall_lattice_.lo = wall_lattice_.hi = Vec<D>{};
+    wall_lattice_ = lattice_of(vector_field<D>(p.wall, "position"), p.wall.size());
     const double total = double(p.fluid.size() + p.wall.size());
     partition(p, true);
     keep_owned(p.fluid);
@@ -460,19 +439,13 @@ template <int D>
 CellLattice<D> Decomposition<D>::lattice(const ParticleGroup& g) const {
     if (g.name() == "wall") return wall_lattice_;
     CellLattice<D> l;
-    const VectorRef<D> x = vector_field<D>(g, "position");
+    const CellLattice<D> own = lattice_of(vector_field<D>(g, "position"), g.size());
     float lo[D], hi[D], glo[D], ghi[D];
-    for (int a = 0; a < D; ++a) {
-        lo[a] = std::numeric_limits<real>::max();
-        hi[a] = -lo[a];
-        for (std::size_t i = 0; i < g.size(); ++i) { lo[a] = std::min(lo[a], x.c[a][i]); hi[a] = std::max(hi[a], x.c[a][i]); }
+    for (int a = 0; a < D; ++a) {  // a process with none of the group leaves the box alone
+        lo[a] = g.empty() ? std::numeric_limits<real>::max() : own.lo[a];
+        hi[a] = g.empty() ? -std::numeric_limits<real>::max() : own.hi[a];
     }
-    std::size_t owned = g.size();
-    if (g.has("halo")) {
-        const std::uint8_t* halo = integer_field<std::uint8_t>(g, "halo");
-        for (std::size_t i = 0; i < g.size(); ++i) owned -= halo[i];
-    }
-    unsigned long long n = owned, total = 0;
+    unsigned long long n = owned_count(g), total = 0;
     {
         Timed t{comm_seconds_};
         MPI_Allreduce(lo, glo, D, MPI_FLOAT, MPI_MIN, comm_);

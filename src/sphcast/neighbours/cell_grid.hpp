@@ -164,13 +164,8 @@ private:
     }
 
     void layout(const VectorRef<D>& x, std::size_t n, real support, const CellLattice<D>* lattice) {
-        Vec<D> lo, hi;
-        for (int a = 0; a < D; ++a) {
-            lo[a] = std::numeric_limits<real>::max();
-            hi[a] = -lo[a];
-            for (std::size_t i = 0; i < n; ++i) { lo[a] = std::min(lo[a], x.c[a][i]); hi[a] = std::max(hi[a], x.c[a][i]); }
-        }
-        if (n == 0) lo = hi = Vec<D>{};  // an empty group still gets a (one-cell) grid
+        const CellLattice<D> own = lattice_of(x, n);
+        const Vec<D> lo = own.lo, hi = own.hi;
         lo_ = lo;
         hi_ = hi;
         empty_ = n == 0;

@@ -3,6 +3,7 @@
 // the global lattice of cells, so every process lays the same cells a serial run would, and
 // the refresh of ghost copies (halo particles) between the passes of a step. A serial run has
 // neither: Neighbours::halo is null and the grid is laid over the group's own particles.
+#include <algorithm>
 #include <cstddef>
 #include <initializer_list>
 #include <vector>
@@ -20,6 +21,23 @@ struct CellLattice {
     Vec<D> lo{}, hi{};
     std::size_t count = 0;
 };
+
+// The lattice of the first n points alone: their lowest and highest coordinate on each axis
+// (both zero when n = 0: an empty group still gets a one-cell grid).
+template <int D>
+CellLattice<D> lattice_of(const VectorRef<D>& x, std::size_t n) {
+    CellLattice<D> l;
+    l.count = n;
+    if (n == 0) return l;
+    for (int a = 0; a < D; ++a) {
+        l.lo[a] = l.hi[a] = x.c[a][0];
+        for (std::size_t i = 1; i < n; ++i) {
+            l.lo[a] = std::min(l.lo[a], x.c[a][i]);
+            l.hi[a] = std::max(l.hi[a], x.c[a][i]);
+        }
+    }
+    return l;
+}
 
 class Halo {
 public:

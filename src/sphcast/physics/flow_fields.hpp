@@ -132,7 +132,7 @@ FlowView<D> flow_view(ParticleGroup& g) {
     sca("sees_fluid", v.sees_fluid);
     sca("control_row", v.control_row);
     sca("viscosity", v.viscosity);
-    if (g.has("halo")) v.halo = integer_field<std::uint8_t>(g, "halo");
+    v.halo = halo_markers(g);
     return v;
 }
 

@@ -92,16 +92,16 @@ public:
             hold_rigid(p.fluid);
             return limit;
         }
-        if (t_.conducting_die()) {
+        if (t_.conducting_die() && n.halo) {
             refresh_halo(n.halo, p.wall, {"enthalpy"});
             die_ = die_state(p.wall);  // the ghost copies' from their owners'
         }
         const ThermalView<D> &melt = melt_, &inlet = inlet_, &die = die_;
-        const Targets melt_targets{melt.size, halo_of(p.fluid)};
+        const Targets melt_targets{melt.size, halo_markers(p.fluid)};
         const ScalarRef melt_rate = p.fluid.scalar("enthalpy_rate");
         const ScalarRef rho = p.fluid.scalar("density");
         const bool conducting = t_.conducting_die();
-        const real h_c = real(t_.heat_transfer_coefficient), t_die = real(t_.die_temperature);
+        const real t_die = real(t_.die_temperature);
         for_each_particle(melt.size, [&](std::size_t i) { melt_rate[i] = 0; });
         if (!conducting) face_contacts(p.wall, n, melt, die);
         for_each_particle_balanced(melt_targets, [&](std::size_t i) {
@@ -126,14 +126,10 @@ public:
     }
 
 private:
-    static const std::uint8_t* halo_of(ParticleGroup& g) {
-        return g.has("halo") ? integer_field<std::uint8_t>(g, "halo") : nullptr;
-    }
-
     // T, solid fraction, volume and viscosity of every melt particle (ghost copies too) from
     // its state; notes the largest viscosity, for the viscous time step.
     ThermalView<D> melt_state(ParticleGroup& f) {
-        ThermalView<D> v{f.size(), vector_field<D>(f, "position"), f.scalar("temperature"), f.scalar("volume")};
+        ThermalView<D> v{f.size(), vector_field<D>(f, "position"), f.scalar("temperature"), f.scalar("volume"), {}};
         const ScalarRef e = f.scalar("enthalpy"), solid = f.scalar("solid_fraction"), rho = f.scalar("density"), m = f.scalar("mass");
         const ScalarRef mu = f.has("viscosity") ? f.scalar("viscosity") : ScalarRef{};
         largest_viscosity_ = max_over_particles(v.size, [&](std::size_t i) {
@@ -165,7 +161,7 @@ private:
     }
 
     ThermalView<D> inlet_state(ParticleGroup& g) const {
-        ThermalView<D> v{g.size(), vector_field<D>(g, "position"), g.scalar("temperature"), g.scalar("volume")};
+        ThermalView<D> v{g.size(), vector_field<D>(g, "position"), g.scalar("temperature"), g.scalar("volume"), {}};
         const ScalarRef rho = g.scalar("density"), m = g.scalar("mass");
         const real pour = real(t_.pour_temperature);
         for_each_particle(v.size, [&](std::size_t i) {
@@ -176,7 +172,7 @@ private:
     }
 
     ThermalView<D> die_state(ParticleGroup& w) const {
-        ThermalView<D> v{w.size(), vector_field<D>(w, "position"), {}, w.scalar("volume")};
+        ThermalView<D> v{w.size(), vector_field<D>(w, "position"), {}, w.scalar("volume"), {}};
         if (!t_.conducting_die()) {
             v.contact = w.scalar("contact");
             return v;
@@ -191,7 +187,7 @@ private:
     // within reach (physics/heat_conduction.hpp); 0 elsewhere.
     void face_contacts(ParticleGroup& w, const Neighbours<D>& n, const ThermalView<D>& melt, const ThermalView<D>& die) const {
         const ScalarRef depth = w.scalar("wall_depth");
-        const Targets targets{die.size, halo_of(w)};
+        const Targets targets{die.size, halo_markers(w)};
         const double h_c = t_.heat_transfer_coefficient;
         for_each_particle_balanced(die.size, [&](std::size_t j) {
             die.contact[j] = 0;
@@ -225,7 +221,7 @@ private:
         for (std::size_t i = 0; i < die.size; ++i) heated[i] = e[i] != 0;
         std::vector<char> active = n.wall.dilate(n.wall.cells_holding(heated));
         for (std::size_t k = 0; k < active.size() && k < n.wall_near_fluid.size(); ++k) active[k] |= n.wall_near_fluid[k];
-        const Targets targets{die.size, halo_of(w)};
+        const Targets targets{die.size, halo_markers(w)};
         const real rho_c = real(1 / t_.die_density);
         for_each_particle_balanced(die.size, [&](std::size_t i) {
             if (targets.skips(i) || !active[n.wall.cell_of(die.position[i])]) {
