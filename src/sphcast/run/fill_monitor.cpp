@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sphcast/analysis/particle_bins.hpp"
 #include "sphcast/core/error.hpp"
 #include "sphcast/output/csv_io.hpp"
 #include "sphcast/pictures/particle_pictures.hpp"
@@ -16,6 +17,7 @@ template <int D>
 FillMonitor<D>::FillMonitor(const Case& c, const Cavity<D>& cavity, std::optional<Vec<D, double>> gate)
     : c_(c), cavity_(cavity), grid_(cavity.min, cavity.max, c.fill.cell_ratio * c.spacing, cavity.inside),
       interval_(c.fill.interval > 0 ? c.fill.interval : 0.1 * c.output_interval), voids_(voids_table<D>()) {
+    if (gate) flow_.emplace(grid_, *gate);
     if (!c.thermal.enabled) return;
     // Fronts smaller than two kernel supports' worth of cells are spray, not fronts.
     const double support_cells = 2 * c.h() / grid_.layout().size;
@@ -27,8 +29,11 @@ template <int D>
 void FillMonitor<D>::maybe_sample(double time, const Particles<D>& p, bool force) {
     if (!force && time < next_) return;
     const std::vector<std::uint8_t> before = thermal_ ? grid_.metal_flags() : std::vector<std::uint8_t>{};
-    grid_.sample(time, p, c_.h());
-    if (thermal_) thermal_->sample(time, before, p, c_.h());
+    const MetalParticles<D> metal = metal_particles(p, thermal_ ? ThermalMap<D>::fields() : std::vector<std::string>{});
+    const ParticleBins<D> bins(grid_.layout(), 2 * c_.h(), metal.x, metal.volume, metal.values);
+    grid_.sample(time, bins, c_.h());
+    if (thermal_) thermal_->sample(time, before, bins, c_.h());
+    if (flow_) front_ = flow_->reach(grid_);
     last_sample_ = time;
     next_ = time + interval_;
     const double full = c_.fill.stop_fraction > 0 ? c_.fill.stop_fraction : 0.99;
@@ -95,6 +100,10 @@ void FillMonitor<D>::add_figures(std::map<std::string, double>& f) const {
     f["cavity_measure"] = grid_.cavity_measure();
     f["cavity_cells"] = double(grid_.cavity_cells());
     f["fill_time"] = time_full_;
+    if (flow_) {
+        f["front_distance"] = front_;
+        f["flow_path_length"] = flow_->length();
+    }
     const LastToFill<D> last = grid_.last_to_fill();
     for (int a = 0; a < D; ++a) f[std::string("last_to_fill_") + "xyz"[a]] = last.centroid[a];
     f["last_to_fill_measure"] = last.measure;

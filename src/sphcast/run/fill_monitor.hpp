@@ -3,12 +3,14 @@
 // the snapshots, so fill times are sharp), and at each snapshot records the trapped-air
 // pockets. At the end: the fill-time map (VTI, and PNG in 2D), last-to-fill and void figures;
 // with heat transfer also the thermal map (analysis/thermal_map.hpp): temperature at fill,
-// cold shuts (cold_shuts.csv), misruns and the gate's freeze time.
+// cold shuts (cold_shuts.csv), misruns and the gate's freeze time. With a gate, the front's
+// reach along the flow path (analysis/flow_path.hpp) at each sample.
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
 
+#include "sphcast/analysis/flow_path.hpp"
 #include "sphcast/analysis/occupancy.hpp"
 #include "sphcast/analysis/thermal_map.hpp"
 #include "sphcast/case/case.hpp"
@@ -23,7 +25,8 @@ namespace sphcast {
 template <int D>
 class FillMonitor {
 public:
-    // gate: a point of the gate (the inlet's centre), for its freeze time.
+    // gate: a point of the gate (the inlet's centre), where the flow path starts and whose
+    // freeze time the thermal map records.
     FillMonitor(const Case& c, const Cavity<D>& cavity, std::optional<Vec<D, double>> gate = std::nullopt);
 
     // Samples when the fill clock is due (or when forced, e.g. at a snapshot).
@@ -31,6 +34,9 @@ public:
     // Whether maybe_sample would sample at this time.
     bool due(double time) const { return time >= next_; }
     double fill_fraction() const { return grid_.fill_fraction(); }
+    // The front's flow distance from the gate at the latest sample (m; 0 without a gate).
+    double front_distance() const { return front_; }
+    bool has_gate() const { return flow_.has_value(); }
     // Records the voids of the latest sample under `time`.
     void record_voids(double time);
     // Writes voids.csv, fill.vti and fill_time.png into dir; with heat transfer also
@@ -49,6 +55,7 @@ public:
         if constexpr (A::loading) {
             try {
                 grid_.restore(std::move(metal), std::move(times));
+                if (flow_) front_ = flow_->reach(grid_);
             } catch (const InputError& e) {
                 a.fail(e.what());
             }
@@ -70,6 +77,8 @@ private:
     CsvTable voids_;
     double time_full_ = -1;  // when analysis.fill.stop_fraction (or 99 %) was first reached
     std::optional<ThermalMap<D>> thermal_;
+    std::optional<FlowPath<D>> flow_;
+    double front_ = 0;
 
     void write_cell_picture(const std::filesystem::path& file, const std::vector<double>& values, const std::string& label,
                             const std::string& title, int picture_width) const;

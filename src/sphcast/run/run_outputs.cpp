@@ -18,6 +18,7 @@ std::vector<std::string> series_columns(const Case& c) {
                                   "max_speed"};
     if (c.inlet.active()) for (const char* k : {"injected_mass", "outflow_mass", "fluid_mass_balance"}) cols.push_back(k);
     if (!c.geometry_file.file.empty() && c.fill.enabled) cols.push_back("fill_fraction");
+    if (!c.geometry_file.file.empty() && c.fill.enabled && c.inlet.active()) cols.push_back("front_distance");
     return cols;
 }
 
@@ -53,6 +54,7 @@ void RunOutputs<D>::write(const Simulation<D>& sim, FillMonitor<D>* fill) {
         fill->record_voids(sim.time());
         fill_fraction = fill->fill_fraction();
         row.push_back(fill_fraction);
+        if (fill->has_gate()) row.push_back(fill->front_distance());
     }
     series_.add_row(row);
     if (!write_files_) return;
