@@ -47,6 +47,41 @@ def at_times(rows, times):
     return out
 
 
+def by_id(path):
+    """A snapshot (.vtu or .pvtu) as VTK reads it: id -> (position, velocity, pressure, density)."""
+    import vtk
+    reader = vtk.vtkXMLPUnstructuredGridReader() if str(path).endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    grid = reader.GetOutput()
+    data = grid.GetPointData()
+    ids = data.GetArray("id")
+    arrays = [data.GetArray(n) for n in ("velocity", "pressure", "density")]
+    out = {}
+    for k in range(grid.GetNumberOfPoints()):
+        i = int(ids.GetTuple1(k))
+        if i in out:
+            failures.append(f"{path}: id {i} twice")
+        out[i] = (grid.GetPoint(k),) + tuple(a.GetTuple(k) for a in arrays)
+    return out
+
+
+def compare_pieces(whole, pieces, processes):
+    import xml.etree.ElementTree as ET
+    files = [ds.get("file") for ds in ET.parse(pieces / "particles.pvd").getroot().iter("DataSet")]
+    serial = [ds.get("file") for ds in ET.parse(whole / "particles.pvd").getroot().iter("DataSet")]
+    if len(files) != len(serial) or not all(f.endswith(".pvtu") for f in files):
+        failures.append(f"{pieces}/particles.pvd lists {files}, one process {serial}")
+        return 0
+    for f, s in zip(files, serial):
+        listed = [p.get("Source") for p in ET.parse(pieces / f).getroot().iter("Piece")]
+        if len(listed) != processes:
+            failures.append(f"{f} lists {len(listed)} pieces for {processes} processes")
+        if by_id(pieces / f) != by_id(whole / s):
+            failures.append(f"{pieces / f} does not hold {whole / s}'s particles")
+    return len(files)
+
+
 def same_bytes(a, b, name):
     if (a / name).read_bytes() != (b / name).read_bytes():
         failures.append(f"{b / name} differs from {a / name}")
@@ -136,6 +171,15 @@ with tempfile.TemporaryDirectory() as tmp:
             failures.append(f"thermal S-channel on 2 processes: {k} = {two.get(k)}, one process {one.get(k)}")
     print(f"thermal S-channel on 2 processes: lowest fill temperature {two.get('lowest_fill_temperature'):.2f} degC, "
           f"{two.get('cold_shuts'):.0f} fronts met: as on one process")
+
+    # Snapshots in pieces (output.vtu_pieces): each process writes its own particles, process 0
+    # a .pvtu per snapshot that particles.pvd lists; VTK reads every snapshot to one process's
+    # particles, by id, bit for bit.
+    short = ["--set", "time.end=0.01", "--set", "time.output_times=[]", "--set", "output.png=false"]
+    run(0, ["run", case, "--out", str(tmp / "whole")] + common + short)
+    run(2, ["run", case, "--out", str(tmp / "pieces"), "--set", "output.vtu_pieces=true"] + common + short)
+    snapshots = compare_pieces(tmp / "whole", tmp / "pieces", 2)
+    print(f"vtu pieces on 2 processes: {snapshots} snapshots, each a .pvtu of 2 pieces that VTK reads to one process's particles")
 
     # More processes than a tiny case has particles: a clear error, not a hang.
     tiny = tmp / "tiny.yaml"

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Reads a .vtu (or a .pvd and the .vtu files it lists) with VTK and prints what VTK saw.
+"""Reads a .vtu or .pvtu (or a .pvd and the files it lists) with VTK and prints what VTK saw.
 
 Used by tests/unit/test_output.cpp so the writer is checked by a real reader, not by
 our own parser. Needs Debian's python3-vtk9, i.e. run it with /usr/bin/python3.
@@ -17,7 +17,8 @@ import vtk
 
 
 def read_grid(path):
-    reader = vtk.vtkXMLUnstructuredGridReader()
+    # A .pvtu (a snapshot in pieces, one per process) reads as one grid.
+    reader = vtk.vtkXMLPUnstructuredGridReader() if path.endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader()
     errors = []
     reader.AddObserver("ErrorEvent", lambda obj, event: errors.append(event))
     reader.SetFileName(path)

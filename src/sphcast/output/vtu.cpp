@@ -106,9 +106,37 @@ void write_vtu(const std::filesystem::path& path, const Particles<D>& p, double 
     write_file_atomic(path, vtu_document(p, time));
 }
 
+template <int D>
+std::string pvtu_document(const Particles<D>& p, const std::vector<std::string>& pieces) {
+    std::string xml =
+        "<?xml version=\"1.0\"?>\n"
+        "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+        "<PUnstructuredGrid GhostLevel=\"0\">\n<PPointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
+    auto declare = [&](const char* type, const std::string& name, int components) {
+        xml += std::string("<PDataArray type=\"") + type + "\" Name=\"" + name + "\" NumberOfComponents=\"" +
+               std::to_string(components) + "\"/>\n";
+    };
+    for (const FieldSpec& f : output_fields(p)) {
+        const int components = f.components == D ? 3 : f.components;
+        declare(f.type == FieldType::f32   ? vtk_type<float>
+                : f.type == FieldType::u32 ? vtk_type<std::uint32_t>
+                                           : vtk_type<std::uint8_t>,
+                f.name, components);
+    }
+    declare(vtk_type<std::uint8_t>, "kind", 1);
+    xml += "</PPointData>\n<PPoints>\n";
+    declare(vtk_type<float>, "Points", 3);
+    xml += "</PPoints>\n";
+    for (const std::string& piece : pieces) xml += "<Piece Source=\"" + piece + "\"/>\n";
+    xml += "</PUnstructuredGrid>\n</VTKFile>\n";
+    return xml;
+}
+
 template std::string vtu_document<2>(const Particles<2>&, double);
 template std::string vtu_document<3>(const Particles<3>&, double);
 template void write_vtu<2>(const std::filesystem::path&, const Particles<2>&, double);
 template void write_vtu<3>(const std::filesystem::path&, const Particles<3>&, double);
+template std::string pvtu_document<2>(const Particles<2>&, const std::vector<std::string>&);
+template std::string pvtu_document<3>(const Particles<3>&, const std::vector<std::string>&);
 
 }  // namespace sphcast

@@ -4,6 +4,7 @@
 // no base64 pass, about 58 bytes per particle.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "sphcast/core/particles.hpp"
 
@@ -19,5 +20,12 @@ std::string vtu_document(const Particles<D>& p, double time);
 // vtu_document written with write_file_atomic.
 template <int D>
 void write_vtu(const std::filesystem::path& path, const Particles<D>& p, double time);
+
+// The index (.pvtu) of a snapshot written in pieces, one .vtu per process as vtu_document
+// writes them: the arrays of p's groups (any piece's: every process declares the same
+// fields) and the pieces' file names, relative to the .pvtu's folder. The time is in each
+// piece and in the .pvd.
+template <int D>
+std::string pvtu_document(const Particles<D>& p, const std::vector<std::string>& pieces);
 
 }  // namespace sphcast

@@ -6,6 +6,7 @@
 #include "sphcast/analysis/hydrostatic.hpp"
 #include "sphcast/pictures/particle_pictures.hpp"
 #include "sphcast/pictures/png.hpp"
+#include "sphcast/output/atomic_file.hpp"
 #include "sphcast/output/vtu.hpp"
 #include "sphcast/setup/solver_config.hpp"
 
@@ -71,12 +72,44 @@ void RunOutputs<D>::write(const Simulation<D>& sim, FillMonitor<D>* fill) {
         if (is_sheet_time(sim.time())) sheet_.push_back({p, title});
     }
     if (c_.write_vtu) {
-        std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", snapshots_);
-        write_vtu(dir_ / name, p, sim.time());
+        if (pieces_ > 0) {
+            std::vector<std::string> pieces;
+            for (int k = 0; k < pieces_; ++k) pieces.push_back(piece_name(snapshots_, k).filename().string());
+            std::snprintf(name, sizeof name, "particles/particles_%06zu.pvtu", snapshots_);
+            write_file_atomic(dir_ / name, pvtu_document(p, pieces));
+        } else {
+            std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", snapshots_);
+            write_vtu(dir_ / name, p, sim.time());
+        }
         pvd_.add(sim.time(), name);
         pvd_.write(dir_ / "particles.pvd");
     }
     ++snapshots_;
+}
+
+template <int D>
+void RunOutputs<D>::write_piece(const Simulation<D>& own) {
+    if (pieces_ == 0) return;
+    if (c_.write_vtu) {
+        Particles<D> mine = own.particles();
+        mine.for_each_group([&](ParticleGroup& g) {
+            const std::uint8_t* halo = halo_markers(g);
+            if (!halo) return;
+            std::vector<char> ghost(halo, halo + g.size());
+            g.erase_flagged(ghost);
+        });
+        if (rank_ != 0) mine.inlet.erase_flagged(std::vector<char>(mine.inlet.size(), 1));
+        std::filesystem::create_directories(dir_ / "particles");
+        write_vtu(dir_ / piece_name(snapshots_, rank_), mine, own.time());
+    }
+    if (rank_ != 0) ++snapshots_;  // process 0 counts the snapshot in write()
+}
+
+template <int D>
+std::filesystem::path RunOutputs<D>::piece_name(std::size_t snapshot, int rank) {
+    char name[80];
+    std::snprintf(name, sizeof name, "particles/particles_%06zu_p%d.vtu", snapshot, rank);
+    return name;
 }
 
 template <int D>

@@ -30,6 +30,18 @@ public:
     // snapshots.png from the sheet's snapshots.
     void write_sheet() const;
 
+    // A distributed run's snapshots in pieces (output.vtu_pieces): from now on every process
+    // calls write_piece with its own simulation at each output, before process 0's write,
+    // which then writes the .pvtu listing the `processes` pieces instead of one .vtu.
+    void write_in_pieces(int rank, int processes) {
+        rank_ = rank;
+        pieces_ = processes;
+    }
+    // This process's particles (not its ghost copies of others'; the inlet set, which every
+    // process holds, on process 0) as particles/particles_N_pK.vtu; nothing unless
+    // write_in_pieces was called.
+    void write_piece(const Simulation<D>& own);
+
     const CsvTable& series() const { return series_; }
 
     template <class A>
@@ -62,6 +74,7 @@ private:
     };
 
     bool is_sheet_time(double t) const;
+    static std::filesystem::path piece_name(std::size_t snapshot, int rank);
     double mass_scale() const { return D == 2 ? c_.geometry_file.thickness : 1.0; }
 
     const Case& c_;
@@ -73,6 +86,7 @@ private:
     PvdIndex pvd_;
     std::vector<SheetShot> sheet_;
     std::size_t snapshots_ = 0;
+    int rank_ = 0, pieces_ = 0;  // pieces_ > 0: the VTU snapshots come in that many pieces
 };
 
 }  // namespace sphcast

@@ -100,6 +100,7 @@ public:
         dist_ = sim.distribution();
         probe_ = make_validation_probe<D>(c_);
         RunOutputs<D> outputs(c_, o_.out_dir, o_.write_files && is_root_process(), cavity_);
+        if (dist_ && o_.write_files && c_.vtu_pieces) outputs.write_in_pieces(process_rank(), process_count());
         State state{sim, outputs, *this};
         const OutputClock clock(c_);
         const auto t0 = std::chrono::steady_clock::now();
@@ -266,6 +267,7 @@ private:
     }
 
     void write_outputs(Simulation<D>& sim, RunOutputs<D>& outputs) {
+        outputs.write_piece(sim);
         const Simulation<D>& whole = seen(sim);
         if (!is_root_process()) return;
         outputs.write(whole, fill_ ? &*fill_ : nullptr);
