@@ -3,8 +3,9 @@
 paper's last snapshot time: the fill fraction at the paper's four times within 0.5 % of the
 cavity, the melt's mass and count exact, the same pictures, fill map and voids table on 2 and
 4 processes; a checkpoint written on 2 processes resumes on 2 (and on 4) to the uninterrupted
-run's results; the jet's pressure probe and the validation figures of the 2D dam break and the 3D hydrostatic
-tank are the same on 2 processes; too many processes for
+run's results; the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
+dam break and the 3D hydrostatic tank are the same on 2 processes; snapshots in per-process pieces
+read back to one process's particles; too many processes for
 a case is refused with a message.
 
 usage: cli_runs.py SPHCAST MPIEXEC SOURCE_DIR"""
@@ -149,6 +150,18 @@ with tempfile.TemporaryDirectory() as tmp:
             if two.get(k) is None or abs(two[k] - one[k]) > 1e-9 * max(1.0, abs(one[k])):
                 failures.append(f"{name} on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
         print(f"{name} on 2 processes: " + ", ".join(f"{k} {two.get(k):.6g}" for k in figures[:4]) + ": as on one process (1e-9)")
+
+    # A periodic case (the Poiseuille channel, periodic along x): series.csv and the profile's
+    # errors on 2 processes are one process's.
+    flow = [str(source / "cases" / "poiseuille_2d.yaml"), "--set", "time.end=0.1", "--threads", "1", "--overwrite"]
+    for n in (1, 2):
+        run(n if n > 1 else 0, ["run"] + flow[:1] + ["--out", str(tmp / f"poiseuille{n}")] + flow[1:])
+    same_bytes(tmp / "poiseuille1", tmp / "poiseuille2", "series.csv")
+    one, two = summary_of(tmp / "poiseuille1"), summary_of(tmp / "poiseuille2")
+    for k in (k for k in one if k.startswith("poiseuille_l2")):
+        if two.get(k) != one[k]:
+            failures.append(f"poiseuille_2d on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
+    print(f"poiseuille_2d (periodic) on 2 processes: L2 error {two.get('poiseuille_l2_final'):.3g} of the peak, as on one process")
 
     # Pressure probes read where their point's owner computed them: probes.csv as on one process.
     jet = [str(source / "cases" / "jet_impingement_2d.yaml"), "--set", "time.end=0.008", "--set",

@@ -181,6 +181,28 @@ TEST(Decomposition, SChannelConservesParticlesAndIsBitIdentical) {
     expect_same(r, 300u);
 }
 
+// A channel periodic along its length, the melt running at 1 m/s and a block of it falling
+// in: particles cross the periodic faces (and the processes' cuts) for 400 steps, and the
+// ghosts reach across the wrap; the state is bit-identical to one process's.
+TEST(Decomposition, PeriodicChannelIsBitIdenticalToOneProcess) {
+    const Case c = read_case_text(R"(
+dimension: 2
+particles: {spacing: 0.0005}
+fluid: {max_velocity: 2.0}
+time: {end: 0.1, output_interval: 0.01}
+domain: {periodic: [x], min: [0, 0], max: [0.04, 0.01]}
+geometry:
+  fluid_boxes:
+    - {min: [0, 0], max: [0.04, 0.006], velocity: [1.0, 0]}
+    - {min: [0.032, 0.0065], max: [0.04, 0.008], velocity: [1.0, 0]}
+  wall_boxes:
+    - {min: [0, 0], max: [0.04, 0.01], open: ["+y"]}
+)", "periodic_channel.yaml");
+    const Comparison r = compare<2>(c, 400, SetUp::box);
+    if (rank() != 0) return;
+    expect_same(r, 900u);
+}
+
 // After a rebalance no process holds more than 1.1 x the mean work.
 TEST(Decomposition, RebalanceBoundsTheWorkImbalance) {
     const Case c = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});

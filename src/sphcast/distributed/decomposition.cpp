@@ -5,6 +5,7 @@
 #include "sphcast/core/error.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -317,6 +318,7 @@ void Decomposition<D>::migrate(ParticleGroup& g) {
     const std::uint8_t* halo = halo_flags(g);
     std::vector<std::vector<std::uint32_t>> to(static_cast<std::size_t>(size_));
     const std::size_t n = g.size();
+    wrap_periodic(domain_, x, n);  // as the sort would: a particle past a periodic face belongs to the far side
     std::vector<char>& leaving = flags_;
     leaving.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -337,21 +339,45 @@ void Decomposition<D>::build_halo(ParticleGroup& g, GroupHalo& h, real support) 
     const VectorRef<D> x = vector_field<D>(g, "position");
     const std::uint8_t* halo = halo_flags(g);
     const double reach = double(support) * 1.0001;  // a margin: rounding never loses a ghost
-    std::vector<int> procs(static_cast<std::size_t>(size_));
+    std::vector<int> procs(static_cast<std::size_t>(size_)), to;
     for (std::size_t i = 0; i < g.size(); ++i) {
         if (halo[i]) continue;
         double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+        // Per periodic axis, the shifts of the particle's images within a support of the domain's faces.
+        std::array<std::array<double, 2>, 3> image{};
         bool inside = true;
         for (int a = 0; a < D; ++a) {
             lo[a] = double(x.c[a][i]) - reach;
             hi[a] = double(x.c[a][i]) + reach;
             inside = inside && lo[a] > box_lo_[std::size_t(a)] && hi[a] < box_hi_[std::size_t(a)];
+            if (!domain_.periodic[a]) continue;
+            if (lo[a] < domain_.min[a]) image[std::size_t(a)][0] = domain_.length(a);
+            if (hi[a] >= domain_.max[a]) image[std::size_t(a)][1] = -domain_.length(a);
+            inside = inside && image[std::size_t(a)][0] == 0 && image[std::size_t(a)][1] == 0;
         }
         if (inside) continue;  // no other process's box within a support
-        int count = 0;
-        zoltan_check(Zoltan_LB_Box_Assign(zz_, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], procs.data(), &count), "box assignment");
-        for (int k = 0; k < count; ++k)
-            if (procs[std::size_t(k)] != rank_) h.send[std::size_t(procs[std::size_t(k)])].push_back(std::uint32_t(i));
+        to.clear();
+        // The particle's box and those of its images: each axis unshifted or by an image's shift.
+        for (int combination = 0; combination < (D == 2 ? 9 : 27); ++combination) {
+            double l[3] = {lo[0], lo[1], lo[2]}, u[3] = {hi[0], hi[1], hi[2]};
+            bool exists = true;
+            for (int a = 0, r = combination; a < D; ++a, r /= 3) {
+                if (r % 3 == 0) continue;
+                const double shift = image[std::size_t(a)][std::size_t(r % 3 - 1)];
+                exists = exists && shift != 0;
+                l[a] += shift;
+                u[a] += shift;
+            }
+            if (!exists) continue;
+            int count = 0;
+            zoltan_check(Zoltan_LB_Box_Assign(zz_, l[0], l[1], l[2], u[0], u[1], u[2], procs.data(), &count), "box assignment");
+            for (int k = 0; k < count; ++k) {
+                const int q = procs[std::size_t(k)];
+                if (q != rank_ && std::find(to.begin(), to.end(), q) == to.end()) to.push_back(q);
+            }
+        }
+        std::sort(to.begin(), to.end());
+        for (int q : to) h.send[std::size_t(q)].push_back(std::uint32_t(i));
     }
     const auto ranges = send_particles(g, h.send);
     std::size_t& ghosts = &h == &wall_halo_ ? wall_ghosts_ : fluid_ghosts_;
@@ -377,7 +403,8 @@ void Decomposition<D>::drop_ghosts(ParticleGroup& g, GroupHalo& h) {
 }
 
 template <int D>
-void Decomposition<D>::start(Particles<D>& p, real support) {
+void Decomposition<D>::start(Particles<D>& p, real support, const Domain<D>& domain) {
+    domain_ = domain;
     // Every process holds the whole set-up: the walls' lattice is the serial one.
     wall_lattice_ = lattice_of(vector_field<D>(p.wall, "position"), p.wall.size());
     const double total = double(p.fluid.size() + p.wall.size());

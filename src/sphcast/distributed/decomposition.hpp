@@ -70,7 +70,7 @@ public:
     Decomposition& operator=(const Decomposition&) = delete;
 
     void declare_fields(Particles<D>& p) const override;
-    void start(Particles<D>& p, real support) override;
+    void start(Particles<D>& p, real support, const Domain<D>& domain) override;
     bool exchange(Particles<D>& p, real support) override;
     CellLattice<D> lattice(const ParticleGroup& g) const override;
     void sorted(const ParticleGroup& g, const std::vector<std::uint32_t>& order) override;
@@ -130,6 +130,7 @@ private:
     std::vector<double> box_lo_, box_hi_;  // this process's RCB box
     GroupHalo fluid_halo_, wall_halo_;
     CellLattice<D> wall_lattice_{};
+    Domain<D> domain_{};  // its periodic axes: ghosts also go to the processes by a particle's images
     std::size_t rebalances_ = 0;
     int steps_since_check_ = 0;
     double cost_scale_ = 1;                       // this process's cost per unit of counted work, over the mean

@@ -37,6 +37,20 @@ struct Domain {
     }
 };
 
+// Puts the coordinates of the first n points on periodic axes back into [min, max).
+template <int D>
+void wrap_periodic(const Domain<D>& domain, const VectorRef<D>& x, std::size_t n) {
+    for (int a = 0; a < D; ++a) {
+        if (!domain.periodic[a]) continue;
+        const real lo = real(domain.min[a]), len = real(domain.length(a));
+        float* c = x.c[a];
+        for (std::size_t i = 0; i < n; ++i) {
+            if (c[i] < lo) c[i] += len;
+            else if (c[i] >= lo + len) c[i] -= len;
+        }
+    }
+}
+
 template <int D>
 class CellGrid {
 public:
@@ -50,7 +64,7 @@ public:
         domain_ = domain;
         VectorRef<D> x = vector_field<D>(g, "position");
         const std::size_t n = g.size();
-        wrap_periodic(x, n);
+        wrap_periodic(domain_, x, n);
         layout(x, n, support, lattice);
         sort_by_cell(g, x, n, order);
     }
@@ -151,18 +165,6 @@ public:
     real support() const { return std::sqrt(support2_); }
 
 private:
-    void wrap_periodic(const VectorRef<D>& x, std::size_t n) const {
-        for (int a = 0; a < D; ++a) {
-            if (!domain_.periodic[a]) continue;
-            const real lo = real(domain_.min[a]), len = real(domain_.length(a));
-            float* c = x.c[a];
-            for (std::size_t i = 0; i < n; ++i) {
-                if (c[i] < lo) c[i] += len;
-                else if (c[i] >= lo + len) c[i] -= len;
-            }
-        }
-    }
-
     void layout(const VectorRef<D>& x, std::size_t n, real support, const CellLattice<D>* lattice) {
         const CellLattice<D> own = lattice_of(x, n);
         const Vec<D> lo = own.lo, hi = own.hi;

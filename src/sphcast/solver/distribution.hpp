@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sphcast/core/particles.hpp"
+#include "sphcast/neighbours/cell_grid.hpp"
 #include "sphcast/neighbours/halo.hpp"
 
 namespace sphcast {
@@ -24,8 +25,8 @@ public:
     // The fields the decomposition carries (the halo flag) on every group.
     virtual void declare_fields(Particles<D>& p) const = 0;
     // Once, before the first step: every process set up the whole case; each keeps its part
-    // and the ghost copies of the walls next to it.
-    virtual void start(Particles<D>& p, real support) = 0;
+    // and the ghost copies of the walls next to it (across periodic axes of the domain too).
+    virtual void start(Particles<D>& p, real support, const Domain<D>& domain) = 0;
     // Before a step's sort: melt to the process that owns its place (after a rebalance, walls
     // too), and ghost copies of the neighbours' melt. Returns true when the walls changed.
     virtual bool exchange(Particles<D>& p, real support) = 0;

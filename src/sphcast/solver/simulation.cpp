@@ -30,10 +30,8 @@ Simulation<D>::Simulation(const SolverConfig& c, Particles<D> particles, const D
     for (const auto& m : models_) m->declare_fields(p_);
     for (const auto& m : models_) m->initialise(p_);
     if (dist_) {
-        if (domain_.any_periodic())
-            throw InputError("a distributed run has no periodic axes yet; run this case on one process");
         dist_->declare_fields(p_);
-        dist_->start(p_, scheme_->support());
+        dist_->start(p_, scheme_->support(), domain_);
         nb_.halo = dist_.get();
     }
     p_.for_each_group([](ParticleGroup& g) { g.shrink_to_fit(); });

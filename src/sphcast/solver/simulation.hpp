@@ -85,7 +85,7 @@ public:
             if (bool(has_inlet) != inlet_.has_value()) a.fail("the saved run and this case differ in having an inlet");
         if (inlet_) a(*inlet_);
         if constexpr (A::loading) {
-            if (dist_) dist_->start(p_, scheme_->support());  // a saved run is whole: each process takes its part
+            if (dist_) dist_->start(p_, scheme_->support(), domain_);  // a saved run is whole: each process takes its part
             sort_walls();
         }
     }
