@@ -248,5 +248,30 @@ TEST(SimulationGalilean, UniformTranslationInPeriodicBoxKeepsVelocity3D) {
     expect_uniform_translation<3>(yaml, Vec<3, double>{{0.3, -0.2, 0.1}}, 0.09, 300);
 }
 
+// Fluid boxes that share a face, and one that overlaps another, fill their union once: the
+// nodes of the union's lattice, no two particles closer than a spacing (a shared face placed
+// twice gave pairs at one point, which never separate).
+TEST(BoxSetup, TouchingAndOverlappingFluidBoxesFillTheirUnionOnce) {
+    const Case c = read_case_text("dimension: 2\n"
+                                  "particles: {spacing: 0.004}\n"
+                                  "fluid: {max_velocity: 2.0}\n"
+                                  "gravity: [0, 0]\n"
+                                  "time: {end: 0.1, output_interval: 0.1}\n"
+                                  "geometry:\n"
+                                  "  fluid_boxes:\n"
+                                  "    - {min: [0, 0], max: [0.06, 0.04]}\n"
+                                  "    - {min: [0, 0.04], max: [0.06, 0.08]}\n"
+                                  "    - {min: [0.02, 0.02], max: [0.06, 0.06]}\n",
+                                  "stacked.yaml");
+    const sphcast::Setup<2> s = build_box_setup<2>(c);
+    const ParticleGroup& f = s.particles.fluid;
+    EXPECT_EQ(f.size(), 16u * 21u);  // nodes of [0, 0.06] x [0, 0.08] at 4 mm
+    double closest = 1e9;
+    for (std::size_t i = 0; i < f.size(); ++i)
+        for (std::size_t j = i + 1; j < f.size(); ++j)
+            closest = std::min(closest, double(norm(vector_at<2>(f, "position", i) - vector_at<2>(f, "position", j))));
+    EXPECT_NEAR(closest, 0.004, 1e-6);
+}
+
 }  // namespace
 }  // namespace sphcast

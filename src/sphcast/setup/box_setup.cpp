@@ -1,7 +1,11 @@
 #include "sphcast/setup/box_setup.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 #include "sphcast/core/error.hpp"
 #include "sphcast/physics/equation_of_state.hpp"
@@ -151,8 +155,47 @@ void add_wall_plane(Particles<D>& p, const WallPlaneSpec& plane, const Case& c, 
     });
 }
 
+// The fluid placed so far, hashed by cells of one spacing, to keep boxes that touch or overlap
+// from putting two particles in one place: such a pair never separates (the kernel's gradient
+// vanishes at r = 0), and the shared face would count its mass twice.
 template <int D>
-void add_fluid_box(Particles<D>& p, const FluidBoxSpec& box, const Case& c, real mass) {
+class PlacedFluid {
+public:
+    explicit PlacedFluid(double dp) : dp_(dp) {}
+    // Whether a particle placed earlier lies within half a spacing of x.
+    bool taken(const Vec<D>& x) const {
+        const auto home = cell(x);
+        for (int k = 0; k < (D == 2 ? 9 : 27); ++k) {
+            auto c = home;
+            for (int a = 0, r = k; a < D; ++a, r /= 3) c[a] += r % 3 - 1;
+            const auto it = cells_.find(key(c));
+            if (it == cells_.end()) continue;
+            for (const Vec<D>& y : it->second)
+                if (norm2(y - x) < real(0.25 * dp_ * dp_)) return true;
+        }
+        return false;
+    }
+    void add(const Vec<D>& x) { cells_[key(cell(x))].push_back(x); }
+
+private:
+    std::array<std::int64_t, D> cell(const Vec<D>& x) const {
+        std::array<std::int64_t, D> c{};
+        for (int a = 0; a < D; ++a) c[a] = std::int64_t(std::floor(double(x[a]) / dp_));
+        return c;
+    }
+    static std::uint64_t key(const std::array<std::int64_t, D>& c) {
+        std::uint64_t k = 0;
+        for (int a = 0; a < D; ++a) k = k * 0x9E3779B97F4A7C15ull + std::uint64_t(c[a]);
+        return k;
+    }
+    double dp_;
+    std::unordered_map<std::uint64_t, std::vector<Vec<D>>> cells_;
+};
+
+// A box's lattice nodes, less those within half a spacing of fluid an earlier box placed
+// (placed: null with a single box).
+template <int D>
+void add_fluid_box(Particles<D>& p, const FluidBoxSpec& box, const Case& c, real mass, PlacedFluid<D>* placed) {
     std::array<AxisLattice, D> lat;
     std::array<int, D> lo{}, hi{};
     for (int a = 0; a < D; ++a) {
@@ -160,9 +203,15 @@ void add_fluid_box(Particles<D>& p, const FluidBoxSpec& box, const Case& c, real
         hi[a] = c.periodic[a] ? lat[a].n - 1 : lat[a].n;
     }
     const Vec<D> v = to_vec<D>(box.velocity);
+    std::vector<Vec<D>> mine;
     for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
-        add_fluid_particle<D>(p, lattice_point<D>(lat, k), v, mass, real(c.density));
+        const Vec<D> x = lattice_point<D>(lat, k);
+        if (placed && placed->taken(x)) return;
+        add_fluid_particle<D>(p, x, v, mass, real(c.density));
+        if (placed) mine.push_back(x);
     });
+    if (placed)
+        for (const Vec<D>& x : mine) placed->add(x);
 }
 
 // Removes fluid particles that sit within 3/4 dp of a wall particle. The walls' grid has the
@@ -253,7 +302,9 @@ Setup<D> build_box_setup(const Case& c) {
     p.fluid.reserve(std::size_t(e.fluid));
     for (const auto& box : c.wall_boxes) add_wall_box(p, box, c, rows, mass);
     for (const auto& plane : c.wall_planes) add_wall_plane(p, plane, c, rows, mass);
-    for (const auto& box : c.fluid_boxes) add_fluid_box(p, box, c, mass);
+    std::optional<PlacedFluid<D>> placed;
+    if (c.fluid_boxes.size() > 1) placed.emplace(c.spacing);
+    for (const auto& box : c.fluid_boxes) add_fluid_box(p, box, c, mass, placed ? &*placed : nullptr);
     drop_fluid_on_walls(p, c, s.domain);
     if (p.fluid.empty() && !c.fluid_boxes.empty())
         throw InputError(c.source_file + ": the case has no fluid particles: every fluid box lies on walls; "
