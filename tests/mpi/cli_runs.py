@@ -151,15 +151,16 @@ with tempfile.TemporaryDirectory() as tmp:
                 failures.append(f"{name} on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
         print(f"{name} on 2 processes: " + ", ".join(f"{k} {two.get(k):.6g}" for k in figures[:4]) + ": as on one process (1e-9)")
 
-    # A periodic case (the Poiseuille channel, periodic along x): series.csv and the profile's
-    # errors on 2 processes are one process's.
+    # A periodic case (the Poiseuille channel, periodic along x): series.csv on 2 processes is
+    # one process's, the profile's errors too (to 1e-9: they sum over the particles in id order
+    # on process 0, in cell order on one process).
     flow = [str(source / "cases" / "poiseuille_2d.yaml"), "--set", "time.end=0.1", "--threads", "1", "--overwrite"]
     for n in (1, 2):
         run(n if n > 1 else 0, ["run"] + flow[:1] + ["--out", str(tmp / f"poiseuille{n}")] + flow[1:])
     same_bytes(tmp / "poiseuille1", tmp / "poiseuille2", "series.csv")
     one, two = summary_of(tmp / "poiseuille1"), summary_of(tmp / "poiseuille2")
     for k in (k for k in one if k.startswith("poiseuille_l2")):
-        if two.get(k) != one[k]:
+        if two.get(k) is None or abs(two[k] - one[k]) > 1e-9 * abs(one[k]):
             failures.append(f"poiseuille_2d on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
     print(f"poiseuille_2d (periodic) on 2 processes: L2 error {two.get('poiseuille_l2_final'):.3g} of the peak, as on one process")
 

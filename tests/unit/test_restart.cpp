@@ -250,6 +250,24 @@ TEST(RestartCli, ResumedDieRunDrawsTheSameSnapshotSheet) {
         EXPECT_TRUE(read_bytes(whole / f) == read_bytes(parts / f)) << f << " differs";
 }
 
+// With heat transfer (a conducting die): the melt's and the die's enthalpy, the sub-cycled
+// thermal passes' phase and the thermal map travel in the checkpoint, so the resumed run's
+// temperatures, fill temperatures and fronts' meetings are the uninterrupted run's.
+TEST(RestartCli, ResumedThermalRunMatchesUninterrupted) {
+    TempDir dir;
+    const std::string bin = SPHCAST_BINARY, c = std::string(SPHCAST_SOURCE_DIR) + "/cases/s_channel_2d.yaml";
+    const std::string set = " --quiet --threads 1 --set particles.spacing=0.002 --set time.end=0.03 --set time.output_times=[]"
+                            " --set thermal.enabled=true --set fluid.density=2380 --set output.picture_field=temperature --out ";
+    const fs::path whole = dir.path() / "whole", parts = dir.path() / "parts";
+    ASSERT_EQ(shell(bin + " run " + c + set + whole.string()), 0);
+    ASSERT_EQ(shell(bin + " run " + c + set + parts.string() + " --stop-after-steps 1503 2> /dev/null"), 0);
+    ASSERT_TRUE(fs::exists(parts / "checkpoint.bin"));
+    ASSERT_EQ(shell(bin + " resume " + parts.string() + " --quiet"), 0);
+    for (const char* f : {"series.csv", "fill.vti", "cold_shuts.csv", "temperature_at_fill.png", "particles/particles_000006.vtu"})
+        EXPECT_TRUE(read_bytes(whole / f) == read_bytes(parts / f)) << f << " differs";
+    EXPECT_NE(read_bytes(whole / "particles/particles_000006.vtu").find("temperature"), std::string::npos);
+}
+
 TEST(RestartCli, SigintWritesCheckpointAndExits130) {
     TempDir dir;
     const fs::path yaml = dir.path() / "channel.yaml";
