@@ -30,8 +30,8 @@ struct WallErrors {
 };
 
 template <int D>
-WallErrors hydrostatic_errors_at_the_walls(const std::string& name) {
-    const Case c = read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/" + name + ".yaml");
+WallErrors hydrostatic_errors_at_the_walls(const std::string& name, const std::vector<std::string>& sets = {}) {
+    const Case c = read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/" + name + ".yaml", sets);
     Setup<D> s = build_box_setup<D>(c);
     Simulation<D> sim(solver_config_of(c), std::move(s.particles), s.domain);
     // As in the validation probe: the wall particles stand on the tank box's faces, the fluid's
@@ -89,12 +89,22 @@ TEST(HydrostaticWalls, Tank2DBottomRowAndSideColumns) {
 }
 
 // H/dp = 20. The side columns meet the 2 % of the 2D tank (0.95 % measured); the bottom row
-// does not: it sits uniformly 2.1 % of rho0 g H high (the +1.4 % bias of the interior fit of
-// Validation.HydrostaticTank3D, plus the wall row), so its bar is 2.5 % until that bias is
-// understood.
+// does not: it sits uniformly 2.1 % of rho0 g H high, the +1.4 % bias of the interior fit of
+// Validation.HydrostaticTank3D plus the wall row, so its bar is 2.5 %. The bias follows the
+// kernel's discretisation at the paper's h = 1.3 dp: the cubic spline's gradient moment on a
+// cubic lattice, -sum_j V_j x_ij,x dW/dx_i (1 in the continuum), is 0.9935 at h = 1.3 dp and
+// 1.0101 at 1.5 dp, and from 1.3 to 1.5 dp the interior fit's gradient error moves from +1.7 %
+// to -0.4 % (a stiffer c0 of 20 m/s instead of 10 takes off only 0.7 %). At h = 1.5 dp (below)
+// the bottom row is 0.78 %, judged at the 2 % asked for.
 TEST(HydrostaticWalls, Tank3DBottomRowAndSideColumns) {
     const WallErrors e = hydrostatic_errors_at_the_walls<3>("hydrostatic_3d");
     EXPECT_LT(e.bottom_row, 0.025);
+    EXPECT_LT(e.side_columns, 0.02);
+}
+
+TEST(HydrostaticWalls, Tank3DAtSmoothingRatio15BottomRowAndSideColumns) {
+    const WallErrors e = hydrostatic_errors_at_the_walls<3>("hydrostatic_3d", {"particles.smoothing_ratio=1.5"});
+    EXPECT_LT(e.bottom_row, 0.02);
     EXPECT_LT(e.side_columns, 0.02);
 }
 
