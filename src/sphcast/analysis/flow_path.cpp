@@ -82,24 +82,14 @@ FlowPath<D>::FlowPath(const OccupancyGrid<D>& grid, const Vec<D, double>& gate) 
 
 template <int D>
 double FlowPath<D>::reach(const OccupancyGrid<D>& grid) const {
-    std::vector<std::uint8_t> seen(grid.cell_count(), 0);
-    std::vector<std::size_t> todo;
+    std::vector<std::size_t> sizes;
+    const std::vector<std::int32_t> body = face_components(grid.layout(), grid.metal_flags(), sizes);
+    std::vector<char> joined(sizes.size(), 0);  // the components that hold a gate cell
     for (std::size_t c : gate_cells_)
-        if (grid.metal(c)) {
-            seen[c] = 1;
-            todo.push_back(c);
-        }
+        if (body[c] >= 0) joined[std::size_t(body[c])] = 1;
     double reach = 0;
-    while (!todo.empty()) {
-        const std::size_t c = todo.back();
-        todo.pop_back();
-        reach = std::max(reach, distance_[c]);
-        for_each_face_neighbour(grid.layout(), c, [&](std::size_t f) {
-            if (seen[f] || !grid.metal(f)) return;
-            seen[f] = 1;
-            todo.push_back(f);
-        });
-    }
+    for (std::size_t c = 0; c < body.size(); ++c)
+        if (body[c] >= 0 && joined[std::size_t(body[c])]) reach = std::max(reach, distance_[c]);
     return reach;
 }
 

@@ -5,6 +5,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "sphcast/core/vec.hpp"
 
@@ -78,6 +80,31 @@ void for_each_face_neighbour(const GridLayout<D>& g, std::size_t flat, F&& f) {
             y[a] += step;
             if (g.contains(y)) f(g.flat(y));
         }
+}
+
+// The components of the cells where flag is set, joined through faces: each cell's label, in
+// the order of each component's first cell (-1 where flag is not set), and each one's size.
+template <int D, class Flag>
+std::vector<std::int32_t> face_components(const GridLayout<D>& g, const std::vector<Flag>& flag, std::vector<std::size_t>& sizes) {
+    std::vector<std::int32_t> label(flag.size(), -1);
+    std::vector<std::size_t> stack;
+    sizes.clear();
+    for (std::size_t seed = 0; seed < flag.size(); ++seed) {
+        if (!flag[seed] || label[seed] >= 0) continue;
+        const auto id = std::int32_t(sizes.size());
+        sizes.push_back(0);
+        label[seed] = id;
+        stack.assign(1, seed);
+        while (!stack.empty()) {
+            const std::size_t c = stack.back();
+            stack.pop_back();
+            ++sizes.back();
+            for_each_face_neighbour(g, c, [&](std::size_t n) {
+                if (flag[n] && label[n] < 0) { label[n] = id; stack.push_back(n); }
+            });
+        }
+    }
+    return label;
 }
 
 }  // namespace sphcast

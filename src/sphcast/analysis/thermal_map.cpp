@@ -12,32 +12,6 @@ namespace {
 
 constexpr double never = std::numeric_limits<double>::infinity();
 
-// Components of the cells where flag is set, joined through faces; labels in order of each
-// component's first cell (-1 elsewhere), and each component's size.
-template <int D>
-std::vector<std::int32_t> components(const GridLayout<D>& g, const std::vector<char>& flag, std::vector<std::size_t>& sizes) {
-    std::vector<std::int32_t> label(flag.size(), -1);
-    std::vector<std::size_t> stack;
-    sizes.clear();
-    for (std::size_t seed = 0; seed < flag.size(); ++seed) {
-        if (!flag[seed] || label[seed] >= 0) continue;
-        const auto id = std::int32_t(sizes.size());
-        sizes.push_back(0);
-        label[seed] = id;
-        stack.assign(1, seed);
-        while (!stack.empty()) {
-            const std::size_t c = stack.back();
-            stack.pop_back();
-            ++sizes.back();
-            for_each_face_neighbour(g, c, [&](std::size_t n) {
-                if (flag[n] && label[n] < 0) { label[n] = id; stack.push_back(n); }
-            });
-        }
-    }
-    return label;
-}
-
-template <int D>
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? never : v[v.size() / 2];
@@ -97,7 +71,7 @@ void ThermalMap<D>::find_meetings(double time, const std::vector<std::uint8_t>& 
     std::vector<char> old_metal(n);
     for (std::size_t c = 0; c < n; ++c) old_metal[c] = grid_.cavity(c) && before[c];
     std::vector<std::size_t> sizes;
-    const std::vector<std::int32_t> front = components(g, old_metal, sizes);
+    const std::vector<std::int32_t> front = face_components(g, old_metal, sizes);
     std::vector<std::int32_t> claim(n, -1);
     std::vector<std::size_t> queue;
     for (std::size_t c = 0; c < n; ++c)
@@ -149,7 +123,7 @@ std::vector<Misrun<D>> ThermalMap<D>::misruns() const {
     std::vector<char> empty(n);
     for (std::size_t c = 0; c < n; ++c) empty[c] = grid_.cavity(c) && !grid_.metal(c);
     std::vector<std::size_t> sizes;
-    const std::vector<std::int32_t> label = components(g, empty, sizes);
+    const std::vector<std::int32_t> label = face_components(g, empty, sizes);
     struct Region {
         Misrun<D> m;
         std::size_t border = 0;
@@ -172,7 +146,7 @@ std::vector<Misrun<D>> ThermalMap<D>::misruns() const {
         if (r.m.cells < o_.min_front_cells || r.border == 0 || 2 * r.frozen.size() < r.border) continue;
         r.m.measure = double(r.m.cells) * g.cell_measure();
         r.m.centroid = r.m.centroid * (1.0 / double(r.m.cells));
-        r.m.freeze_time = median<D>(r.frozen);
+        r.m.freeze_time = median(r.frozen);
         out.push_back(r.m);
     }
     return out;

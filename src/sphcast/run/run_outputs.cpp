@@ -99,7 +99,6 @@ void RunOutputs<D>::write_piece(const Simulation<D>& own) {
             g.erase_flagged(ghost);
         });
         if (rank_ != 0) mine.inlet.erase_flagged(std::vector<char>(mine.inlet.size(), 1));
-        std::filesystem::create_directories(dir_ / "particles");
         write_vtu(dir_ / piece_name(snapshots_, rank_), mine, own.time());
     }
     if (rank_ != 0) ++snapshots_;  // process 0 counts the snapshot in write()
