@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Strong scaling of the 3D dam break on one machine (issue 13): one process on 1 and on 2
 OpenMP threads, then 2 and 4 processes of one thread each under mpirun, interleaved and
-repeated; prints particle-steps per second, the halo fraction (ghost copies over owned
-particles, the most loaded process) and the share of wall time spent in MPI calls.
+repeated; prints particle-steps per second (over the run, and over its time steps alone), the
+halo fraction (ghost copies over owned particles, the most loaded process) and the share of
+wall time spent in MPI calls.
 
 usage: scaling.py [--sphcast build/sphcast] [--spacing 0.0009] [--steps-time 1.5e-3] [--repeats 2]
 (dp = 0.9 mm: 1.26 M particles, 0.46 M of them melt; on 2 cores 4 processes are oversubscribed)"""
@@ -41,16 +42,23 @@ with tempfile.TemporaryDirectory() as tmp:
             results[name].append(f)
             print(f"{name}: {f['particle_steps_per_second']:.4g} particle-steps/s", flush=True)
 
-base = statistics.median(f["particle_steps_per_second"] for f in results["1 process x 2 threads"])
-print(f"\n{'run':26} {'particle-steps/s':>17} {'vs 2 threads':>13} {'halo/owned':>11} {'MPI share':>10}")
+def median(rs, key):
+    return statistics.median(f[key] for f in rs)
+
+
+# Two rates: over the whole run (its t = 0 snapshot included, which a distributed run gathers
+# on process 0) and over the time steps alone (stepping_seconds), what the engine's scaling is.
+base = median(results["1 process x 2 threads"], "particle_steps_per_second")
+base_steps = median(results["1 process x 2 threads"], "stepping_particle_steps_per_second")
+print(f"\n{'run':26} {'particle-steps/s':>17} {'vs 2 threads':>13} {'stepping only':>14} {'vs 2 threads':>13} {'halo/owned':>11} {'MPI share':>10}")
 for name, _, _ in configs:
     rs = results[name]
-    rate = statistics.median(f["particle_steps_per_second"] for f in rs)
+    rate, steps_rate = median(rs, "particle_steps_per_second"), median(rs, "stepping_particle_steps_per_second")
     f = rs[0]
     owned = (f.get("fluid_per_process_max", f["fluid_particles"]) + f["wall_particles"] / max(1, f.get("processes", 1)))
     halo = f.get("halo_per_process_max", 0) / owned if "processes" in f else 0
     share = statistics.median(r.get("communication_share", 0) for r in rs)
-    print(f"{name:26} {rate:17.4g} {rate / base:13.2f} {halo:11.3f} {share:10.2f}")
+    print(f"{name:26} {rate:17.4g} {rate / base:13.2f} {steps_rate:14.4g} {steps_rate / base_steps:13.2f} {halo:11.3f} {share:10.2f}")
 f = results["2 processes x 1 thread"][0]
 print(f"\n2 processes: {f['messages_sent_max'] / f['steps']:.1f} messages and {f['bytes_sent_max'] / f['steps'] / 1e6:.2f} MB sent per step by the busiest process, {f['reductions'] / f['steps']:.1f} collectives per step")
 print(f"\nparticles {rs[0]['particles']:.0f} (melt {rs[0]['fluid_particles']:.0f}), steps {rs[0]['steps']:.0f}")

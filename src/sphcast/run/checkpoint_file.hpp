@@ -10,7 +10,7 @@
 
 namespace sphcast {
 
-inline constexpr std::uint32_t checkpoint_format_version = 4;
+inline constexpr std::uint32_t checkpoint_format_version = 5;
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& run_dir);
 

@@ -43,6 +43,8 @@ Figures run_figures(const Case& c, const Simulation<D>& sim, const RunClock& clo
     f["fluid_particles"] = double(p.fluid.size());
     f["wall_particles"] = double(p.wall.size());
     f["particle_steps_per_second"] = clock.particle_steps / std::max(clock.wall_seconds, 1e-9);
+    f["stepping_seconds"] = clock.stepping_seconds;
+    f["stepping_particle_steps_per_second"] = clock.particle_steps / std::max(clock.stepping_seconds, 1e-9);
     f["bytes_per_particle"] = double(sim.bytes()) / double(std::max<std::size_t>(1, p.size()));
     f["peak_memory_bytes"] = double(peak_resident_bytes());
     f["max_density_deviation"] = sim.max_density_deviation();

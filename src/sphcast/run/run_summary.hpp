@@ -20,6 +20,7 @@ using Figures = std::map<std::string, double>;
 struct RunClock {
     double wall_seconds = 0;
     double particle_steps = 0;  // sum over steps of the particles stepped
+    double stepping_seconds = 0;  // wall seconds inside the time steps: the run without its outputs and fill samples
 };
 
 template <int D>

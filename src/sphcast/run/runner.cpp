@@ -118,7 +118,9 @@ public:
         CheckpointClock checkpoints(o_.checkpoint_every, sim.time());
         std::size_t steps_here = 0;
         while (sim.time() < c_.end_time * (1 - 1e-12)) {
+            const auto step_start = std::chrono::steady_clock::now();
             sim.step(next_output_);
+            stepping_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
             ++steps_here;
             check(guard, sim);
             particle_steps_ += dist_ ? dist_->sum(double(dist_->owned(sim.particles()))) : double(sim.particles().size());
@@ -151,7 +153,8 @@ public:
             }
             if (stop) return stopped(sim, signal);
         }
-        const RunClock timing{wall_before_ + seconds(), particle_steps_};
+        // The slowest process's steps: the others wait for it at the next reduction outside them.
+        const RunClock timing{wall_before_ + seconds(), particle_steps_, dist_ ? dist_->max(stepping_seconds_) : stepping_seconds_};
         RunReport r;
         const Simulation<D>& whole = seen(sim);
         const auto balance = dist_ ? dist_->figures(sim.particles(), timing.wall_seconds) : decltype(dist_->figures(sim.particles(), 0)){};
@@ -183,6 +186,7 @@ private:
             a(outputs);
             a(run.particle_steps_);
             a(run.wall_seconds_);
+            a(run.stepping_seconds_);
             if constexpr (A::loading) run.wall_before_ = run.wall_seconds_;
             std::uint8_t has_fill = run.fill_.has_value(), has_probe = run.probe_ != nullptr;
             a(has_fill);
@@ -309,6 +313,7 @@ private:
     double next_output_ = 0;
     double particle_steps_ = 0;
     double wall_seconds_ = 0;  // of the run so far, at the last checkpoint
+    double stepping_seconds_ = 0;  // of the run so far, inside the time steps (outputs and samples left out)
     double wall_before_ = 0;   // wall-clock seconds of the run before its last resume
 };
 
