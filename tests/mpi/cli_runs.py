@@ -2,7 +2,7 @@
 """The CLI under mpirun against one process (issue 13), on the S-channel at dp = 2 mm to the
 paper's last snapshot time: the fill fraction at the paper's four times within 0.5 % of the
 cavity, the melt's mass and count exact, the same pictures, fill map and voids table on 2 and
-4 processes; a checkpoint written on 2 processes resumes on 2 (and on 4) to the uninterrupted
+4 processes, whose fill samples sum the processes' parts instead of gathering the particles; a checkpoint written on 2 processes resumes on 2 (and on 4) to the uninterrupted
 run's results; the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
 dam break and the 3D hydrostatic tank are the same on 2 processes; snapshots in per-process pieces
 read back to one process's particles; too many processes for
@@ -117,6 +117,11 @@ with tempfile.TemporaryDirectory() as tmp:
                     "communication_share"):
             if key not in summary:
                 failures.append(f"np {n}: summary.json lacks {key}")
+        # The fill samples between the snapshots (ten to one) sum each process's part of every
+        # cavity cell's metal fraction: only the snapshots and the summary gather the particles.
+        snapshots = len(list((dirs[n] / "particles").glob("*.vtu")))
+        if summary.get("gathers") != snapshots + 1:
+            failures.append(f"np {n}: {summary.get('gathers')} gathers of the particles for {snapshots} snapshots and the summary")
         print(f"np {n}: melt per process {summary.get('fluid_per_process_min')}-{summary.get('fluid_per_process_max')}, "
               f"halo up to {summary.get('halo_per_process_max')}, communication {100 * summary.get('communication_share', 0):.0f} %")
         for name in ("series.csv", "voids.csv", "fill.vti", "fill_time.png", "snapshots.png"):

@@ -104,12 +104,28 @@ void OccupancyGrid<D>::sample(double time, const std::vector<Vec<D>>& positions,
 
 template <int D>
 void OccupancyGrid<D>::sample(double time, const ParticleBins<D>& bins, double h) {
+    sample(time, fractions(bins, h), h);
+}
+
+template <int D>
+std::vector<std::int64_t> OccupancyGrid<D>::fractions(const ParticleBins<D>& bins, double h) const {
     if (!(h > 0)) throw InputError("occupancy sample: smoothing length must be > 0, got " + std::to_string(h));
-    update_full_fraction(h);
     const CubicSplineKernel<D> w(static_cast<real>(h));
-    for_each_particle_balanced(cavity_list_.size(), [&](std::size_t k) {
+    std::vector<std::int64_t> f(cavity_list_.size());
+    for_each_particle_balanced(cavity_list_.size(), [&](std::size_t k) { f[k] = bins.fixed_fraction_at(centre(cavity_list_[k]), w); });
+    return f;
+}
+
+template <int D>
+void OccupancyGrid<D>::sample(double time, const std::vector<std::int64_t>& fractions, double h) {
+    if (!(h > 0)) throw InputError("occupancy sample: smoothing length must be > 0, got " + std::to_string(h));
+    if (fractions.size() != cavity_list_.size())
+        throw InputError("occupancy sample: " + std::to_string(fractions.size()) + " sums for " +
+                         std::to_string(cavity_list_.size()) + " cavity cells");
+    update_full_fraction(h);
+    for_each_particle(cavity_list_.size(), [&](std::size_t k) {
         const std::size_t c = cavity_list_[k];
-        const bool full = bins.fraction_at(centre(c), w) >= metal_threshold * full_fraction_[k];
+        const bool full = double(fractions[k]) * fraction_unit >= metal_threshold * full_fraction_[k];
         metal_[c] = full ? 1 : 0;
         if (full && time < fill_time_[c]) fill_time_[c] = time;
     });

@@ -17,6 +17,10 @@
 
 namespace sphcast {
 
+// The unit of fixed_fraction_at: a term V_j W stays below 1 (about 0.3 in 2D at h = 1.3 dp), so
+// an int64 holds any cell's sum with 2^15 to spare, to about 4e-15.
+inline constexpr double fraction_unit = 0x1p-48;
+
 // Particles binned by a counting sort into cells at least one kernel support wide, kept in
 // particle order within each bin, so a gather visits them in a fixed order.
 template <int D>
@@ -37,17 +41,22 @@ public:
         sort(x, volume, values);
     }
 
-    // sum_j V_j W(x - x_j) over the particles within the support of x.
-    double fraction_at(const Point& x, const CubicSplineKernel<D>& w) const {
+    // sum_j V_j W(x - x_j) over the particles within the support of x, in fixed point
+    // (units of fraction_unit): an integer sum does not depend on its order, so the parts that
+    // several processes sum from their own particles add up to one process's sum, bit for bit.
+    std::int64_t fixed_fraction_at(const Point& x, const CubicSplineKernel<D>& w) const {
         const auto home = bins_.cell_of(x);
-        double sum = 0;
+        std::int64_t sum = 0;
         for_each_neighbour_bin(home, [&](std::size_t b) {
             for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
                 const double r2 = norm2(x_[k] - x);
-                if (r2 < support2_) sum += v_[k] * w.value(static_cast<real>(std::sqrt(r2)));
+                if (r2 < support2_) sum += std::llround(v_[k] * w.value(static_cast<real>(std::sqrt(r2))) / fraction_unit);
             }
         });
         return sum;
+    }
+    double fraction_at(const Point& x, const CubicSplineKernel<D>& w) const {
+        return double(fixed_fraction_at(x, w)) * fraction_unit;
     }
 
     // The Shepard average sum_j V_j W q_j / sum_j V_j W of each value at x; false where no
@@ -121,9 +130,10 @@ private:
     std::vector<std::vector<double>> q_;
 };
 
-// The particles that carry metal (the melt, then the inlet set), each group in id order, so a
-// sum over them does not depend on the order a run holds them in (a distributed run gathers
-// them by process): positions, volumes m / rho and the named fields (zero where a group has none).
+// The particles that carry metal (the melt, then the inlet set unless left out), each group in
+// id order, so a sum over them does not depend on the order a run holds them in (a distributed
+// run gathers them by process): positions, volumes m / rho and the named fields (zero where a
+// group has none).
 template <int D>
 struct MetalParticles {
     std::vector<Vec<D>> x;
@@ -132,10 +142,11 @@ struct MetalParticles {
 };
 
 template <int D>
-MetalParticles<D> metal_particles(const Particles<D>& p, const std::vector<std::string>& fields = {}) {
+MetalParticles<D> metal_particles(const Particles<D>& p, const std::vector<std::string>& fields = {}, bool with_inlet = true) {
     MetalParticles<D> out;
     out.values.resize(fields.size());
     for (const ParticleGroup* g : {&p.fluid, &p.inlet}) {
+        if (g == &p.inlet && !with_inlet) continue;
         const std::uint32_t* id = integer_field<std::uint32_t>(*g, "id");
         std::vector<std::size_t> order(g->size());
         std::iota(order.begin(), order.end(), std::size_t(0));

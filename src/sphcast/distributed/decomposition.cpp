@@ -194,6 +194,13 @@ double Decomposition<D>::reduce(double v, MPI_Op op) const {
     return out;
 }
 
+template <int D>
+void Decomposition<D>::sum_in_place(std::vector<std::int64_t>& v) const {
+    Timed t{comm_seconds_};
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), mpi_count(v.size()), MPI_INT64_T, MPI_SUM, comm_);
+    ++collectives_;
+}
+
 // The melt and the walls this process owns, weighted.
 template <int D>
 double Decomposition<D>::work(const Particles<D>& p) const {
@@ -610,6 +617,7 @@ void Decomposition<D>::refresh_inlet(ParticleGroup& g, std::initializer_list<con
 template <int D>
 Particles<D> Decomposition<D>::gather(const Particles<D>& p) const {
     const int root = 0;
+    ++gathers_;
     Particles<D> out = p;
     auto group = [&](const ParticleGroup& from, ParticleGroup& to) {
         ParticleGroup& g = const_cast<ParticleGroup&>(from);  // read only
@@ -683,7 +691,8 @@ std::vector<std::pair<std::string, double>> Decomposition<D>::figures(const Part
             {"communication_share", d.communication_seconds_max / std::max(1e-9, wall_seconds)},
             {"messages_sent_max", max(double(messages_))},
             {"bytes_sent_max", max(double(bytes_sent_))},
-            {"reductions", double(collectives_)}};
+            {"reductions", double(collectives_)},
+            {"gathers", double(gathers_)}};
 }
 
 template class Decomposition<2>;

@@ -81,6 +81,7 @@ public:
     double min(double v) const override { return reduce(v, MPI_MIN); }
     double max(double v) const override { return reduce(v, MPI_MAX); }
     double sum(double v) const override { return reduce(v, MPI_SUM); }
+    void sum_in_place(std::vector<std::int64_t>& v) const override;
 
     int rank() const { return rank_; }
     int processes() const { return size_; }
@@ -139,6 +140,7 @@ private:
     double last_imbalance_ = 0;
     mutable double comm_seconds_ = 0;
     mutable std::size_t messages_ = 0, bytes_sent_ = 0, collectives_ = 0;  // point-to-point sends, their bytes, allreduces
+    mutable std::size_t gathers_ = 0;  // of every particle on process 0 (outputs, checkpoints, samples of the thermal map)
     mutable std::vector<Bytes> send_bytes_, recv_bytes_;  // per process, reused every step
     std::vector<char> flags_;                             // per particle, reused every step
 };

@@ -33,6 +33,25 @@ void FillMonitor<D>::maybe_sample(double time, const Particles<D>& p, bool force
     const ParticleBins<D> bins(grid_.layout(), 2 * c_.h(), metal.x, metal.volume, metal.values);
     grid_.sample(time, bins, c_.h());
     if (thermal_) thermal_->sample(time, before, bins, c_.h());
+    sampled(time);
+}
+
+template <int D>
+std::vector<std::int64_t> FillMonitor<D>::part_fractions(const Particles<D>& p, bool with_inlet) const {
+    const MetalParticles<D> metal = metal_particles(p, {}, with_inlet);
+    return grid_.fractions(ParticleBins<D>(grid_.layout(), 2 * c_.h(), metal.x, metal.volume), c_.h());
+}
+
+template <int D>
+void FillMonitor<D>::sample_parts(double time, const std::vector<std::int64_t>& fractions) {
+    if (thermal_) throw std::logic_error("a thermal fill monitor samples the gathered particles");
+    if (time < next_) return;
+    grid_.sample(time, fractions, c_.h());
+    sampled(time);
+}
+
+template <int D>
+void FillMonitor<D>::sampled(double time) {
     if (flow_) front_ = flow_->reach(grid_);
     last_sample_ = time;
     next_ = time + interval_;

@@ -33,6 +33,14 @@ public:
     void maybe_sample(double time, const Particles<D>& p, bool force = false);
     // Whether maybe_sample would sample at this time.
     bool due(double time) const { return time >= next_; }
+    // A distributed run samples without gathering the particles: each process sums the cavity
+    // cells' metal fractions of its own melt (part_fractions; the inlet set on one process
+    // only), the sums of all processes add (exactly: they are integers), and sample_parts takes
+    // them on maybe_sample's clock. Not with heat transfer: the thermal map averages the melt's
+    // fields over each newly filled cell, and those averages are gathered.
+    bool samples_parts() const { return !thermal_; }
+    std::vector<std::int64_t> part_fractions(const Particles<D>& p, bool with_inlet) const;
+    void sample_parts(double time, const std::vector<std::int64_t>& fractions);
     double fill_fraction() const { return grid_.fill_fraction(); }
     // The front's flow distance from the gate at the latest sample (m; 0 without a gate).
     double front_distance() const { return front_; }
@@ -80,6 +88,7 @@ private:
     std::optional<FlowPath<D>> flow_;
     double front_ = 0;
 
+    void sampled(double time);  // the front and the clocks after a sample
     void write_cell_picture(const std::filesystem::path& file, const std::vector<double>& values, const std::string& label,
                             const std::string& title, int picture_width) const;
 };

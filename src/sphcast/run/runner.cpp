@@ -129,8 +129,14 @@ public:
                 if (is_root_process()) probe_->sample(whole.time(), whole.particles());
             }
             if (fill_ && all_agree(fill_->due(sim.time()))) {
-                const Simulation<D>& whole = seen(sim);
-                if (is_root_process()) fill_->maybe_sample(whole.time(), whole.particles());
+                if (dist_ && fill_->samples_parts()) {
+                    std::vector<std::int64_t> f = fill_->part_fractions(sim.particles(), is_root_process());
+                    dist_->sum_in_place(f);
+                    if (is_root_process()) fill_->sample_parts(sim.time(), f);
+                } else {
+                    const Simulation<D>& whole = seen(sim);
+                    if (is_root_process()) fill_->maybe_sample(whole.time(), whole.particles());
+                }
             }
             const bool full = all_agree(fill_ && c_.fill.stop_fraction > 0 && fill_->fill_fraction() >= c_.fill.stop_fraction);
             if (sim.time() >= next_output_ * (1 - 1e-12) || full) {

@@ -49,6 +49,9 @@ public:
     virtual double min(double v) const = 0;
     virtual double max(double v) const = 0;
     virtual double sum(double v) const = 0;
+    // Collective: v summed element by element over the processes, on every process (exact:
+    // integers add in any order).
+    virtual void sum_in_place(std::vector<std::int64_t>& v) const = 0;
 };
 
 }  // namespace sphcast
