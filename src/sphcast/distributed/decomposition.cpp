@@ -92,23 +92,44 @@ std::size_t record_bytes(const std::vector<Column*>& cols) {
     return b;
 }
 
-// Column by column, the listed particles' values, appended to out.
+// Column by column, the listed particles' values, appended to out (a column holds 4- or
+// 1-byte elements: copied as such, not byte by byte).
+template <class T>
+void pack_column(const Column& c, const std::vector<std::uint32_t>& idx, std::byte* to) {
+    const T* from = c.as<T>();
+    for (std::size_t n = 0; n < idx.size(); ++n) std::memcpy(to + n * sizeof(T), from + idx[n], sizeof(T));
+}
 void pack(const std::vector<Column*>& cols, const std::vector<std::uint32_t>& idx, Bytes& out) {
     for (const Column* c : cols) {
-        const std::size_t e = c->element_bytes();
-        std::byte* to = out.grow(e * idx.size());
-        for (std::size_t n = 0; n < idx.size(); ++n) std::memcpy(to + n * e, c->at(idx[n]), e);
+        std::byte* to = out.grow(c->element_bytes() * idx.size());
+        if (c->element_bytes() == 4) pack_column<std::uint32_t>(*c, idx, to);
+        else pack_column<std::uint8_t>(*c, idx, to);
     }
 }
 // The inverse: values of count particles, column by column, into the listed places.
+template <class T, class Place>
+void unpack_column(Column& c, std::size_t count, Place place, const std::byte* in) {
+    T* to = c.as<T>();
+    for (std::size_t n = 0; n < count; ++n) std::memcpy(to + place(n), in + n * sizeof(T), sizeof(T));
+}
 template <class Place>
 const std::byte* unpack(const std::vector<Column*>& cols, std::size_t count, Place place, const std::byte* in) {
     for (Column* c : cols) {
-        const std::size_t e = c->element_bytes();
-        for (std::size_t n = 0; n < count; ++n) std::memcpy(c->at(place(n)), in + n * e, e);
-        in += e * count;
+        if (c->element_bytes() == 4) unpack_column<std::uint32_t>(*c, count, place, in);
+        else unpack_column<std::uint8_t>(*c, count, place, in);
+        in += c->element_bytes() * count;
     }
     return in;
+}
+
+// `to` emptied with g's fields: its columns keep their memory if it has those fields already.
+void empty_like(const ParticleGroup& g, ParticleGroup& to) {
+    if (to.name() == g.name() && to.fields() == g.fields()) {
+        to.resize(0);
+        return;
+    }
+    to = ParticleGroup(g.name());
+    for (const FieldSpec& spec : g.fields()) to.declare(spec);
 }
 
 int mpi_count(std::size_t bytes) {
@@ -615,10 +636,14 @@ void Decomposition<D>::refresh_inlet(ParticleGroup& g, std::initializer_list<con
 }
 
 template <int D>
-Particles<D> Decomposition<D>::gather(const Particles<D>& p) const {
+void Decomposition<D>::gather(const Particles<D>& p, Particles<D>& out) const {
     const int root = 0;
     ++gathers_;
-    Particles<D> out = p;
+    empty_like(p.fluid, out.fluid);
+    empty_like(p.wall, out.wall);
+    if (rank_ == root) out.inlet = p.inlet;
+    else empty_like(p.inlet, out.inlet);
+    out.next_id = p.next_id;
     auto group = [&](const ParticleGroup& from, ParticleGroup& to) {
         ParticleGroup& g = const_cast<ParticleGroup&>(from);  // read only
         const std::vector<Column*> cols = all_columns(g);
@@ -627,7 +652,8 @@ Particles<D> Decomposition<D>::gather(const Particles<D>& p) const {
         std::vector<std::uint32_t> owned;
         for (std::size_t i = 0; i < g.size(); ++i)
             if (!halo[i]) owned.push_back(std::uint32_t(i));
-        Bytes mine;
+        Bytes& mine = send_bytes_[std::size_t(rank_)];  // unused by the halo: no process sends to itself
+        mine.clear();
         pack(cols, owned, mine);
         const int bytes = mpi_count(mine.size());
         std::vector<int> counts(static_cast<std::size_t>(size_));
@@ -635,9 +661,10 @@ Particles<D> Decomposition<D>::gather(const Particles<D>& p) const {
         Timed t{comm_seconds_};
         MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm_);
         for (std::size_t q = 0; q < counts.size(); ++q) offsets[q + 1] = offsets[q] + counts[q];
-        std::vector<std::byte> all(rank_ == root ? std::size_t(offsets.back()) : 0);
+        Bytes& all = recv_bytes_[std::size_t(rank_)];
+        all.clear();
+        if (rank_ == root) all.grow(std::size_t(offsets.back()));
         MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, root, comm_);
-        to.resize(0);
         if (rank_ != root) return;
         const std::size_t total = rec ? all.size() / rec : 0;
         to.append(total);
@@ -658,8 +685,6 @@ Particles<D> Decomposition<D>::gather(const Particles<D>& p) const {
     };
     group(p.fluid, out.fluid);
     group(p.wall, out.wall);
-    if (rank_ != root) out.inlet.resize(0);
-    return out;
 }
 
 template <int D>

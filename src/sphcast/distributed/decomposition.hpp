@@ -97,9 +97,9 @@ public:
     // Collective: repartitions now (exchange() does when the imbalance passes the threshold).
     void rebalance(Particles<D>& p, real support);
     // Collective: every process's melt and walls (ghosts left out), ordered by id, and the
-    // inlet set, on process `root`; empty groups elsewhere. For the outputs and checkpoints,
-    // which are those of a serial run.
-    Particles<D> gather(const Particles<D>& p) const override;
+    // inlet set, into `into` on process 0; empty groups elsewhere. For the outputs and
+    // checkpoints, which are those of a serial run.
+    void gather(const Particles<D>& p, Particles<D>& into) const override;
 
 private:
     // Per group: the particles sent as ghosts to each process, and where each process's

@@ -244,12 +244,12 @@ private:
     // run its serial picture with every process's particles (collective).
     const Simulation<D>& seen(Simulation<D>& sim) {
         if (!dist_) return sim;
-        Particles<D> gathered = dist_->gather(sim.particles());
+        dist_->gather(sim.particles(), gathered_);
         const double outflow_mass = dist_->sum(sim.outflow_mass());
         const double outflow_particles = dist_->sum(double(sim.outflow_particles()));
         if (!is_root_process()) return sim;
         if (!mirror_) mirror_.emplace(solver_config_of(c_), Particles<D>{}, Domain<D>{});
-        mirror_->mirror(sim, std::move(gathered), outflow_mass, std::size_t(outflow_particles));
+        mirror_->mirror(sim, gathered_, outflow_mass, std::size_t(outflow_particles));
         return *mirror_;
     }
 
@@ -316,6 +316,7 @@ private:
     std::shared_ptr<PressureProbes<D>> probes_;  // output.probes, if any
     const Distribution<D>* dist_ = nullptr;      // on several processes
     std::optional<Simulation<D>> mirror_;         // process 0's picture of a distributed run
+    Particles<D> gathered_;                       // the gather's memory, swapped with the picture's
     double next_output_ = 0;
     double particle_steps_ = 0;
     double wall_seconds_ = 0;  // of the run so far, at the last checkpoint

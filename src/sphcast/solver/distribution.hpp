@@ -37,9 +37,10 @@ public:
     // After the step's drift: the ghosts go, and of the `spawned` melt particles the inlet
     // appended, each process keeps those in its part.
     virtual void finish_step(Particles<D>& p, std::size_t spawned) = 0;
-    // Collective: every process's particles (ghosts left out) on process 0, for the outputs
-    // and checkpoints, which are those of a serial run; empty groups elsewhere.
-    virtual Particles<D> gather(const Particles<D>& p) const = 0;
+    // Collective: every process's particles (ghosts left out) into `into` on process 0, for
+    // the outputs and checkpoints, which are those of a serial run; empty groups elsewhere.
+    // `into` keeps its columns' memory where its fields are p's.
+    virtual void gather(const Particles<D>& p, Particles<D>& into) const = 0;
     // Collective: load balance and communication figures (for summary.json).
     virtual std::vector<std::pair<std::string, double>> figures(const Particles<D>& p, double wall_seconds) const = 0;
     // The particles this process computes (the inlet set counted on process 0 only): summed

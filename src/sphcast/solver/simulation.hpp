@@ -92,9 +92,10 @@ public:
 
     // A serial picture of a distributed run, for its outputs on one process: this simulation
     // takes the run's clock, density figures and inlet, the outflow summed over the processes
-    // and the particles gathered from all of them. It is not stepped.
-    void mirror(const Simulation& run, Particles<D> gathered, double outflow_mass, std::size_t outflow_particles) {
-        p_ = std::move(gathered);
+    // and the particles gathered from all of them, which it swaps with its earlier ones (so the
+    // next gather reuses their memory). It is not stepped.
+    void mirror(const Simulation& run, Particles<D>& gathered, double outflow_mass, std::size_t outflow_particles) {
+        std::swap(p_, gathered);
         p_.next_id = run.p_.next_id;
         inlet_ = run.inlet_;
         time_ = run.time_;
