@@ -2,7 +2,8 @@
 """The CLI under mpirun against one process (issue 13), on the S-channel at dp = 2 mm to the
 paper's last snapshot time: the fill fraction at the paper's four times within 0.5 % of the
 cavity, the melt's mass and count exact, the same pictures, fill map and voids table on 2 and
-4 processes, whose fill samples sum the processes' parts instead of gathering the particles; a checkpoint written on 2 processes resumes on 2 (and on 4) to the uninterrupted
+4 processes, whose fill samples (and the thermal map's) sum the processes' parts instead of
+gathering the particles; a checkpoint written on 2 processes resumes on 2 (and on 4) to the uninterrupted
 run's results; the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
 dam break and the 3D hydrostatic tank are the same on 2 processes; snapshots in per-process pieces
 read back to one process's particles; too many processes for
@@ -178,7 +179,7 @@ with tempfile.TemporaryDirectory() as tmp:
 
     # With heat transfer (a conducting die): the melt's and the die's enthalpy cross the
     # processes with the flow; the temperature at fill, the fronts' meetings and the figures
-    # are one process's.
+    # are one process's, and the thermal map's samples gather nothing either.
     hot = ["--set", "thermal.enabled=true", "--set", "fluid.density=2380", "--set", "output.picture_field=temperature"]
     for n in (1, 2):
         run(n if n > 1 else 0, ["run", case, "--out", str(tmp / f"hot{n}")] + common + hot)
@@ -188,6 +189,9 @@ with tempfile.TemporaryDirectory() as tmp:
     for k in ("lowest_fill_temperature", "filled_above_liquidus", "cold_shuts"):
         if two.get(k) != one.get(k):
             failures.append(f"thermal S-channel on 2 processes: {k} = {two.get(k)}, one process {one.get(k)}")
+    hot_snapshots = len(list((tmp / "hot2" / "particles").glob("*.vtu")))
+    if two.get("gathers") != hot_snapshots + 1:
+        failures.append(f"thermal S-channel on 2 processes: {two.get('gathers')} gathers for {hot_snapshots} snapshots and the summary")
     print(f"thermal S-channel on 2 processes: lowest fill temperature {two.get('lowest_fill_temperature'):.2f} degC, "
           f"{two.get('cold_shuts'):.0f} fronts met: as on one process")
 

@@ -117,7 +117,7 @@ std::vector<std::int64_t> OccupancyGrid<D>::fractions(const ParticleBins<D>& bin
 }
 
 template <int D>
-void OccupancyGrid<D>::sample(double time, const std::vector<std::int64_t>& fractions, double h) {
+void OccupancyGrid<D>::sample(double time, std::span<const std::int64_t> fractions, double h) {
     if (!(h > 0)) throw InputError("occupancy sample: smoothing length must be > 0, got " + std::to_string(h));
     if (fractions.size() != cavity_list_.size())
         throw InputError("occupancy sample: " + std::to_string(fractions.size()) + " sums for " +

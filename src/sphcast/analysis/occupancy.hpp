@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "sphcast/analysis/grid_layout.hpp"
@@ -70,7 +71,7 @@ public:
     // point: ParticleBins::fixed_fraction_at), then the sample from those sums, which may add
     // the parts of several processes.
     std::vector<std::int64_t> fractions(const ParticleBins<D>& bins, double h) const;
-    void sample(double time, const std::vector<std::int64_t>& fractions, double h);
+    void sample(double time, std::span<const std::int64_t> fractions, double h);
 
     const GridLayout<D>& layout() const { return layout_; }
     std::size_t cell_count() const { return layout_.cell_count(); }
@@ -87,6 +88,7 @@ public:
     void restore(std::vector<std::uint8_t> metal, std::vector<double> fill_times);
 
     std::size_t cavity_cells() const { return cavity_list_.size(); }
+    const std::vector<std::size_t>& cavity_list() const { return cavity_list_; }  // ascending
     std::size_t metal_cells() const { return metal_count_; }
     // Metal cavity cells / cavity cells at the latest sample (0 before any sample).
     double fill_fraction() const { return double(metal_count_) / cavity_list_.size(); }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -20,6 +21,16 @@ namespace sphcast {
 // The unit of fixed_fraction_at: a term V_j W stays below 1 (about 0.3 in 2D at h = 1.3 dp), so
 // an int64 holds any cell's sum with 2^15 to spare, to about 4e-15.
 inline constexpr double fraction_unit = 0x1p-48;
+// The unit of a Shepard sum of a value q (ParticleBins::fixed_shepard_sums): with |q| below
+// 2^12 (temperatures in degC, fractions) and the kernel weights summing to about 1, a sum stays
+// below 2^53; each term is rounded to 1e-12.
+inline constexpr double value_unit = 0x1p-40;
+
+// The Shepard average of value m from the sums at one point: NaN where no particle reaches it.
+inline double shepard_average(const std::int64_t* sums, std::size_t m) {
+    return sums[0] > 0 ? (double(sums[1 + m]) * value_unit) / (double(sums[0]) * fraction_unit)
+                       : std::numeric_limits<double>::quiet_NaN();
+}
 
 // Particles binned by a counting sort into cells at least one kernel support wide, kept in
 // particle order within each bin, so a gather visits them in a fixed order.
@@ -59,25 +70,23 @@ public:
         return double(fixed_fraction_at(x, w)) * fraction_unit;
     }
 
-    // The Shepard average sum_j V_j W q_j / sum_j V_j W of each value at x; false where no
-    // particle is within reach.
-    bool average_at(const Point& x, const CubicSplineKernel<D>& w, std::vector<double>& out) const {
+    // The sums of a Shepard average at x, in fixed point like fixed_fraction_at: out[0] =
+    // sum_j V_j W (units fraction_unit) and out[1 + m] = sum_j V_j W q_m,j (units value_unit)
+    // for each value m; the average of value m is shepard_average(out, m).
+    void fixed_shepard_sums(const Point& x, const CubicSplineKernel<D>& w, std::int64_t* out) const {
         const auto home = bins_.cell_of(x);
-        double weight = 0;
-        out.assign(q_.size(), 0.0);
+        std::fill(out, out + 1 + q_.size(), std::int64_t(0));
         for_each_neighbour_bin(home, [&](std::size_t b) {
             for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
                 const double r2 = norm2(x_[k] - x);
                 if (!(r2 < support2_)) continue;
                 const double vw = v_[k] * w.value(static_cast<real>(std::sqrt(r2)));
-                weight += vw;
-                for (std::size_t m = 0; m < q_.size(); ++m) out[m] += vw * q_[m][k];
+                out[0] += std::llround(vw / fraction_unit);
+                for (std::size_t m = 0; m < q_.size(); ++m) out[1 + m] += std::llround(vw * q_[m][k] / value_unit);
             }
         });
-        if (!(weight > 0)) return false;
-        for (double& v : out) v /= weight;
-        return true;
     }
+    std::size_t values() const { return q_.size(); }
 
 private:
     void sort(const std::vector<Vec<D>>& x, const std::vector<real>& volume, const std::vector<std::vector<real>>& values) {

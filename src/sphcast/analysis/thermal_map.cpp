@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "sphcast/analysis/particle_bins.hpp"
 #include "sphcast/exec/parallel_for.hpp"
@@ -32,22 +34,37 @@ ThermalMap<D>::ThermalMap(const OccupancyGrid<D>& grid, const ThermalMapOptions&
 template <int D>
 void ThermalMap<D>::sample(double time, const std::vector<std::uint8_t>& before, const Particles<D>& p, double h) {
     const MetalParticles<D> metal = metal_particles(p, fields());
-    sample(time, before, ParticleBins<D>(grid_.layout(), 2 * h, metal.x, metal.volume, metal.values), h);
+    sample(time, before, sums(ParticleBins<D>(grid_.layout(), 2 * h, metal.x, metal.volume, metal.values), h));
 }
 
 template <int D>
-void ThermalMap<D>::sample(double time, const std::vector<std::uint8_t>& before, const ParticleBins<D>& bins, double h) {
+std::vector<std::int64_t> ThermalMap<D>::sums(const ParticleBins<D>& bins, double h) const {
+    if (bins.values() != fields().size()) throw std::logic_error("thermal map: the bins carry other fields than fields()");
     const CubicSplineKernel<D> w(static_cast<real>(h));
+    const std::vector<std::size_t>& cells = grid_.cavity_list();
+    std::vector<std::int64_t> s(cells.size() * sums_per_cell);
+    for_each_particle_balanced(cells.size(), [&](std::size_t k) {
+        bins.fixed_shepard_sums(grid_.centre(cells[k]), w, &s[k * sums_per_cell]);
+    });
+    return s;
+}
+
+template <int D>
+void ThermalMap<D>::sample(double time, const std::vector<std::uint8_t>& before, std::span<const std::int64_t> sums) {
+    const std::vector<std::size_t>& cells = grid_.cavity_list();
+    if (sums.size() != cells.size() * sums_per_cell)
+        throw std::logic_error("thermal map: " + std::to_string(sums.size()) + " sums for " + std::to_string(cells.size()) +
+                               " cavity cells");
     const std::size_t n = grid_.cell_count();
     std::vector<double> temperature(n, none), solid(n, none);
-    for_each_particle_balanced(n, [&](std::size_t c) {
-        if (!grid_.metal(c)) return;
-        std::vector<double> at;
-        if (!bins.average_at(grid_.centre(c), w, at)) return;
-        temperature[c] = at[0];
-        solid[c] = at[1];
-        if (grid_.fill_time(c) == time && std::isnan(fill_temperature_[c])) fill_temperature_[c] = at[0];
-        if (at[1] >= o_.rigid_fraction && freeze_time_[c] == never) freeze_time_[c] = time;
+    for_each_particle_balanced(cells.size(), [&](std::size_t k) {
+        const std::size_t c = cells[k];
+        const std::int64_t* at = &sums[k * sums_per_cell];
+        if (!grid_.metal(c) || !(at[0] > 0)) return;
+        temperature[c] = shepard_average(at, 0);
+        solid[c] = shepard_average(at, 1);
+        if (grid_.fill_time(c) == time && std::isnan(fill_temperature_[c])) fill_temperature_[c] = temperature[c];
+        if (solid[c] >= o_.rigid_fraction && freeze_time_[c] == never) freeze_time_[c] = time;
     });
     if (!gate_cells_.empty() && gate_freeze_ == never) {
         double sum = 0;

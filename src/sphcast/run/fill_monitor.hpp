@@ -33,14 +33,13 @@ public:
     void maybe_sample(double time, const Particles<D>& p, bool force = false);
     // Whether maybe_sample would sample at this time.
     bool due(double time) const { return time >= next_; }
-    // A distributed run samples without gathering the particles: each process sums the cavity
-    // cells' metal fractions of its own melt (part_fractions; the inlet set on one process
-    // only), the sums of all processes add (exactly: they are integers), and sample_parts takes
-    // them on maybe_sample's clock. Not with heat transfer: the thermal map averages the melt's
-    // fields over each newly filled cell, and those averages are gathered.
-    bool samples_parts() const { return !thermal_; }
-    std::vector<std::int64_t> part_fractions(const Particles<D>& p, bool with_inlet) const;
-    void sample_parts(double time, const std::vector<std::int64_t>& fractions);
+    // A sample in two halves, so that a distributed run needs no gather: the fixed-point sums
+    // of these particles alone at the cavity cells (each cell's metal fraction, and with heat
+    // transfer the thermal map's Shepard sums; the inlet set left out on all processes but
+    // one), then the sample from those sums added over the processes (exactly: they are
+    // integers). maybe_sample is the two on one process.
+    std::vector<std::int64_t> part_sums(const Particles<D>& p, bool with_inlet) const;
+    void sample_parts(double time, const std::vector<std::int64_t>& sums, bool force = false);
     double fill_fraction() const { return grid_.fill_fraction(); }
     // The front's flow distance from the gate at the latest sample (m; 0 without a gate).
     double front_distance() const { return front_; }

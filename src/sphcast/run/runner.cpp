@@ -129,13 +129,12 @@ public:
                 if (is_root_process()) probe_->sample(whole.time(), whole.particles());
             }
             if (fill_ && all_agree(fill_->due(sim.time()))) {
-                if (dist_ && fill_->samples_parts()) {
-                    std::vector<std::int64_t> f = fill_->part_fractions(sim.particles(), is_root_process());
-                    dist_->sum_in_place(f);
-                    if (is_root_process()) fill_->sample_parts(sim.time(), f);
+                if (dist_) {
+                    std::vector<std::int64_t> sums = fill_->part_sums(sim.particles(), is_root_process());
+                    dist_->sum_in_place(sums);
+                    if (is_root_process()) fill_->sample_parts(sim.time(), sums);
                 } else {
-                    const Simulation<D>& whole = seen(sim);
-                    if (is_root_process()) fill_->maybe_sample(whole.time(), whole.particles());
+                    fill_->maybe_sample(sim.time(), sim.particles());
                 }
             }
             const bool full = all_agree(fill_ && c_.fill.stop_fraction > 0 && fill_->fill_fraction() >= c_.fill.stop_fraction);
