@@ -18,7 +18,7 @@
 
 namespace sphcast {
 
-// The unit of fixed_fraction_at: a term V_j W stays below 1 (about 0.3 in 2D at h = 1.3 dp), so
+// The unit of ParticleBins::fixed_fraction_at: a term V_j W stays below 1 (about 0.3 in 2D at h = 1.3 dp), so
 // an int64 holds any cell's sum with 2^15 to spare, to about 4e-15.
 inline constexpr double fraction_unit = 0x1p-48;
 // The unit of a Shepard sum of a value q (ParticleBins::fixed_shepard_sums): with |q| below
@@ -65,9 +65,6 @@ public:
             }
         });
         return sum;
-    }
-    double fraction_at(const Point& x, const CubicSplineKernel<D>& w) const {
-        return double(fixed_fraction_at(x, w)) * fraction_unit;
     }
 
     // The sums of a Shepard average at x, in fixed point like fixed_fraction_at: out[0] =
