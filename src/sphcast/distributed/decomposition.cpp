@@ -216,6 +216,13 @@ double Decomposition<D>::reduce(double v, MPI_Op op) const {
 }
 
 template <int D>
+void Decomposition<D>::min_in_place(std::span<double> v) const {
+    Timed t{comm_seconds_};
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), mpi_count(v.size()), MPI_DOUBLE, MPI_MIN, comm_);
+    ++collectives_;
+}
+
+template <int D>
 void Decomposition<D>::sum_in_place(std::vector<std::int64_t>& v) const {
     Timed t{comm_seconds_};
     MPI_Allreduce(MPI_IN_PLACE, v.data(), mpi_count(v.size()), MPI_INT64_T, MPI_SUM, comm_);
@@ -495,21 +502,20 @@ CellLattice<D> Decomposition<D>::lattice(const ParticleGroup& g) const {
     if (g.name() == "wall") return wall_lattice_;
     CellLattice<D> l;
     const CellLattice<D> own = lattice_of(vector_field<D>(g, "position"), g.size());
-    float lo[D], hi[D], glo[D], ghi[D];
+    float least[2 * D];  // the box's low corner and its high corner negated (exactly): one MIN
     for (int a = 0; a < D; ++a) {  // a process with none of the group leaves the box alone
-        lo[a] = g.empty() ? std::numeric_limits<real>::max() : own.lo[a];
-        hi[a] = g.empty() ? -std::numeric_limits<real>::max() : own.hi[a];
+        least[a] = g.empty() ? std::numeric_limits<real>::max() : own.lo[a];
+        least[D + a] = g.empty() ? std::numeric_limits<real>::max() : -own.hi[a];
     }
     unsigned long long n = owned_count(g), total = 0;
     {
         Timed t{comm_seconds_};
-        MPI_Allreduce(lo, glo, D, MPI_FLOAT, MPI_MIN, comm_);
-        MPI_Allreduce(hi, ghi, D, MPI_FLOAT, MPI_MAX, comm_);
+        MPI_Allreduce(MPI_IN_PLACE, least, 2 * D, MPI_FLOAT, MPI_MIN, comm_);
         MPI_Allreduce(&n, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
-        collectives_ += 3;
+        collectives_ += 2;
     }
     l.count = std::size_t(total);
-    for (int a = 0; a < D; ++a) { l.lo[a] = total ? glo[a] : 0; l.hi[a] = total ? ghi[a] : 0; }
+    for (int a = 0; a < D; ++a) { l.lo[a] = total ? least[a] : 0; l.hi[a] = total ? -least[D + a] : 0; }
     return l;
 }
 

@@ -82,6 +82,7 @@ public:
     double max(double v) const override { return reduce(v, MPI_MAX); }
     double sum(double v) const override { return reduce(v, MPI_SUM); }
     void sum_in_place(std::vector<std::int64_t>& v) const override;
+    void min_in_place(std::span<double> v) const override;
 
     int rank() const { return rank_; }
     int processes() const { return size_; }

@@ -9,6 +9,7 @@
 // and dropped after the step. The inlet set, a few rows, is on every process.
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,6 +54,8 @@ public:
     // Collective: v summed element by element over the processes, on every process (exact:
     // integers add in any order).
     virtual void sum_in_place(std::vector<std::int64_t>& v) const = 0;
+    // Collective: each element of v, the least over the processes, on every process.
+    virtual void min_in_place(std::span<double> v) const = 0;
 };
 
 }  // namespace sphcast

@@ -1,6 +1,7 @@
 #include "sphcast/solver/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -93,14 +94,16 @@ void Simulation<D>::step(double t_limit) {
 
     for (const auto& m : models_) m->prepare(p_);
     StepLimits limits = scheme_->rates(p_, nb_, steps_);
-    if (dist_) {
-        limits.courant = dist_->min(limits.courant);
-        limits.force = dist_->min(limits.force);
-        limits.density_deviation = dist_->max(limits.density_deviation);
-    }
     double model_limit = std::numeric_limits<double>::infinity();
     for (const auto& m : models_) model_limit = std::min(model_limit, m->rates(p_, nb_, time_, steps_));
-    if (dist_ && !models_.empty()) model_limit = dist_->min(model_limit);
+    if (dist_) {  // one reduction: the smallest bounds on the step and the largest deviation (negated, exactly)
+        std::array<double, 4> least{limits.courant, limits.force, model_limit, -limits.density_deviation};
+        dist_->min_in_place(least);
+        limits.courant = least[0];
+        limits.force = least[1];
+        model_limit = least[2];
+        limits.density_deviation = -least[3];
+    }
     density_deviation_ = limits.density_deviation;
     max_density_deviation_ = std::max(max_density_deviation_, density_deviation_);
 
