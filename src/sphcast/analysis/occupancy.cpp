@@ -104,28 +104,30 @@ void OccupancyGrid<D>::sample(double time, const std::vector<Vec<D>>& positions,
 
 template <int D>
 void OccupancyGrid<D>::sample(double time, const ParticleBins<D>& bins, double h) {
-    sample(time, fractions(bins, h), h);
+    sample(time, cell_sums(bins, h), h);
 }
 
 template <int D>
-std::vector<std::int64_t> OccupancyGrid<D>::fractions(const ParticleBins<D>& bins, double h) const {
+std::vector<std::int64_t> OccupancyGrid<D>::cell_sums(const ParticleBins<D>& bins, double h) const {
     if (!(h > 0)) throw InputError("occupancy sample: smoothing length must be > 0, got " + std::to_string(h));
     const CubicSplineKernel<D> w(static_cast<real>(h));
-    std::vector<std::int64_t> f(cavity_list_.size());
-    for_each_particle_balanced(cavity_list_.size(), [&](std::size_t k) { f[k] = bins.fixed_fraction_at(centre(cavity_list_[k]), w); });
-    return f;
+    const std::size_t stride = 1 + bins.values();
+    std::vector<std::int64_t> s(cavity_list_.size() * stride);
+    for_each_particle_balanced(cavity_list_.size(), [&](std::size_t k) { bins.fixed_sums(centre(cavity_list_[k]), w, &s[k * stride]); });
+    return s;
 }
 
 template <int D>
-void OccupancyGrid<D>::sample(double time, std::span<const std::int64_t> fractions, double h) {
+void OccupancyGrid<D>::sample(double time, std::span<const std::int64_t> cell_sums, double h) {
     if (!(h > 0)) throw InputError("occupancy sample: smoothing length must be > 0, got " + std::to_string(h));
-    if (fractions.size() != cavity_list_.size())
-        throw InputError("occupancy sample: " + std::to_string(fractions.size()) + " sums for " +
+    const std::size_t stride = cell_sums.size() / cavity_list_.size();
+    if (stride == 0 || cell_sums.size() != stride * cavity_list_.size())
+        throw InputError("occupancy sample: " + std::to_string(cell_sums.size()) + " sums for " +
                          std::to_string(cavity_list_.size()) + " cavity cells");
     update_full_fraction(h);
     for_each_particle(cavity_list_.size(), [&](std::size_t k) {
         const std::size_t c = cavity_list_[k];
-        const bool full = double(fractions[k]) * fraction_unit >= metal_threshold * full_fraction_[k];
+        const bool full = double(cell_sums[k * stride]) * fraction_unit >= metal_threshold * full_fraction_[k];
         metal_[c] = full ? 1 : 0;
         if (full && time < fill_time_[c]) fill_time_[c] = time;
     });

@@ -67,11 +67,12 @@ public:
     void sample(double time, const Particles<D>& p, double h);
     // The same for particles already binned on this grid's layout with support 2 h.
     void sample(double time, const ParticleBins<D>& bins, double h);
-    // The same in two halves: each cavity cell's sum f (in the order of the cavity cells, fixed
-    // point: ParticleBins::fixed_fraction_at), then the sample from those sums, which may add
-    // the parts of several processes.
-    std::vector<std::int64_t> fractions(const ParticleBins<D>& bins, double h) const;
-    void sample(double time, std::span<const std::int64_t> fractions, double h);
+    // The same in two halves: at each cavity cell, in cavity_list() order, the bins'
+    // 1 + values() fixed-point sums (ParticleBins::fixed_sums: f, then those of the values the
+    // bins carry, which the thermal map reads), then the sample from f, which may add the parts
+    // of several processes.
+    std::vector<std::int64_t> cell_sums(const ParticleBins<D>& bins, double h) const;
+    void sample(double time, std::span<const std::int64_t> cell_sums, double h);
 
     const GridLayout<D>& layout() const { return layout_; }
     std::size_t cell_count() const { return layout_.cell_count(); }

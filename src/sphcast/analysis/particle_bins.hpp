@@ -18,10 +18,10 @@
 
 namespace sphcast {
 
-// The unit of ParticleBins::fixed_fraction_at: a term V_j W stays below 1 (about 0.3 in 2D at h = 1.3 dp), so
+// The unit of the fluid fraction in ParticleBins::fixed_sums: a term V_j W stays below 1 (about 0.3 in 2D at h = 1.3 dp), so
 // an int64 holds any cell's sum with 2^15 to spare, to about 4e-15.
 inline constexpr double fraction_unit = 0x1p-48;
-// The unit of a Shepard sum of a value q (ParticleBins::fixed_shepard_sums): with |q| below
+// The unit of the sum of a value q in ParticleBins::fixed_sums: with |q| below
 // 2^12 (temperatures in degC, fractions) and the kernel weights summing to about 1, a sum stays
 // below 2^53; each term is rounded to 1e-12.
 inline constexpr double value_unit = 0x1p-40;
@@ -52,25 +52,12 @@ public:
         sort(x, volume, values);
     }
 
-    // sum_j V_j W(x - x_j) over the particles within the support of x, in fixed point
-    // (units of fraction_unit): an integer sum does not depend on its order, so the parts that
-    // several processes sum from their own particles add up to one process's sum, bit for bit.
-    std::int64_t fixed_fraction_at(const Point& x, const CubicSplineKernel<D>& w) const {
-        const auto home = bins_.cell_of(x);
-        std::int64_t sum = 0;
-        for_each_neighbour_bin(home, [&](std::size_t b) {
-            for (std::size_t k = start_[b]; k < start_[b + 1]; ++k) {
-                const double r2 = norm2(x_[k] - x);
-                if (r2 < support2_) sum += std::llround(v_[k] * w.value(static_cast<real>(std::sqrt(r2))) / fraction_unit);
-            }
-        });
-        return sum;
-    }
-
-    // The sums of a Shepard average at x, in fixed point like fixed_fraction_at: out[0] =
-    // sum_j V_j W (units fraction_unit) and out[1 + m] = sum_j V_j W q_m,j (units value_unit)
-    // for each value m; the average of value m is shepard_average(out, m).
-    void fixed_shepard_sums(const Point& x, const CubicSplineKernel<D>& w, std::int64_t* out) const {
+    // The 1 + values() sums at x over the particles within its support, in fixed point: out[0]
+    // = sum_j V_j W(x - x_j), the fluid fraction (units fraction_unit), and out[1 + m] =
+    // sum_j V_j W q_m,j (units value_unit), so that value m's Shepard average is
+    // shepard_average(out, m). Integer sums do not depend on their order: the parts that
+    // several processes sum from their own particles add up to one process's sums, bit for bit.
+    void fixed_sums(const Point& x, const CubicSplineKernel<D>& w, std::int64_t* out) const {
         const auto home = bins_.cell_of(x);
         std::fill(out, out + 1 + q_.size(), std::int64_t(0));
         for_each_neighbour_bin(home, [&](std::size_t b) {

@@ -34,19 +34,7 @@ ThermalMap<D>::ThermalMap(const OccupancyGrid<D>& grid, const ThermalMapOptions&
 template <int D>
 void ThermalMap<D>::sample(double time, const std::vector<std::uint8_t>& before, const Particles<D>& p, double h) {
     const MetalParticles<D> metal = metal_particles(p, fields());
-    sample(time, before, sums(ParticleBins<D>(grid_.layout(), 2 * h, metal.x, metal.volume, metal.values), h));
-}
-
-template <int D>
-std::vector<std::int64_t> ThermalMap<D>::sums(const ParticleBins<D>& bins, double h) const {
-    if (bins.values() != fields().size()) throw std::logic_error("thermal map: the bins carry other fields than fields()");
-    const CubicSplineKernel<D> w(static_cast<real>(h));
-    const std::vector<std::size_t>& cells = grid_.cavity_list();
-    std::vector<std::int64_t> s(cells.size() * sums_per_cell);
-    for_each_particle_balanced(cells.size(), [&](std::size_t k) {
-        bins.fixed_shepard_sums(grid_.centre(cells[k]), w, &s[k * sums_per_cell]);
-    });
-    return s;
+    sample(time, before, grid_.cell_sums(ParticleBins<D>(grid_.layout(), 2 * h, metal.x, metal.volume, metal.values), h));
 }
 
 template <int D>
@@ -54,7 +42,7 @@ void ThermalMap<D>::sample(double time, const std::vector<std::uint8_t>& before,
     const std::vector<std::size_t>& cells = grid_.cavity_list();
     if (sums.size() != cells.size() * sums_per_cell)
         throw std::logic_error("thermal map: " + std::to_string(sums.size()) + " sums for " + std::to_string(cells.size()) +
-                               " cavity cells");
+                               " cavity cells (the fluid fraction, then " + std::to_string(fields().size()) + " fields each)");
     const std::size_t n = grid_.cell_count();
     std::vector<double> temperature(n, none), solid(n, none);
     for_each_particle_balanced(cells.size(), [&](std::size_t k) {

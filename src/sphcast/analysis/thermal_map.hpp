@@ -57,15 +57,12 @@ public:
     // fluid and inlet particles (Shepard averages at the cell centres), new fills, freezes and
     // meetings of fronts. `before` is the metal flags of the grid's previous sample.
     void sample(double time, const std::vector<std::uint8_t>& before, const Particles<D>& p, double h);
-    // The same in two halves: at each cavity cell (the grid's cavity_list() order) the
-    // 1 + fields().size() fixed-point sums of its Shepard averages (ParticleBins::
-    // fixed_shepard_sums) over metal particles binned on the grid's layout with support 2 h,
-    // carrying the values of fields() in that order; then the sample from those sums, which
-    // may add the parts of several processes.
-    std::vector<std::int64_t> sums(const ParticleBins<D>& bins, double h) const;
-    void sample(double time, const std::vector<std::uint8_t>& before, std::span<const std::int64_t> sums);
+    // The same from the grid's cell sums (OccupancyGrid::cell_sums) over metal particles
+    // binned carrying the values of fields() in that order, sums_per_cell at each cavity
+    // cell; they may add the parts of several processes.
+    void sample(double time, const std::vector<std::uint8_t>& before, std::span<const std::int64_t> cell_sums);
     static std::vector<std::string> fields() { return {"temperature", "solid_fraction"}; }
-    static constexpr std::size_t sums_per_cell = 3;  // the weight and fields()
+    static constexpr std::size_t sums_per_cell = 3;  // the fluid fraction, then fields()
 
     const std::vector<double>& temperature_at_fill() const { return fill_temperature_; }  // NaN: not filled
     const std::vector<double>& freeze_times() const { return freeze_time_; }               // inf: never

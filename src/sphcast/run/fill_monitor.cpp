@@ -1,8 +1,6 @@
 #include "sphcast/run/fill_monitor.hpp"
 
 #include <cmath>
-#include <span>
-#include <stdexcept>
 #include <string>
 
 #include "sphcast/analysis/particle_bins.hpp"
@@ -38,26 +36,15 @@ template <int D>
 std::vector<std::int64_t> FillMonitor<D>::part_sums(const Particles<D>& p, bool with_inlet) const {
     const MetalParticles<D> metal =
         metal_particles(p, thermal_ ? ThermalMap<D>::fields() : std::vector<std::string>{}, with_inlet);
-    const ParticleBins<D> bins(grid_.layout(), 2 * c_.h(), metal.x, metal.volume, metal.values);
-    std::vector<std::int64_t> sums = grid_.fractions(bins, c_.h());
-    if (thermal_) {
-        const std::vector<std::int64_t> t = thermal_->sums(bins, c_.h());
-        sums.insert(sums.end(), t.begin(), t.end());
-    }
-    return sums;
+    return grid_.cell_sums(ParticleBins<D>(grid_.layout(), 2 * c_.h(), metal.x, metal.volume, metal.values), c_.h());
 }
 
 template <int D>
 void FillMonitor<D>::sample_parts(double time, const std::vector<std::int64_t>& sums, bool force) {
     if (!force && time < next_) return;
-    const std::size_t cells = grid_.cavity_cells();
-    if (sums.size() != cells * (thermal_ ? 1 + ThermalMap<D>::sums_per_cell : 1))
-        throw std::logic_error("fill sample: " + std::to_string(sums.size()) + " sums for " + std::to_string(cells) +
-                               " cavity cells");
     const std::vector<std::uint8_t> before = thermal_ ? grid_.metal_flags() : std::vector<std::uint8_t>{};
-    const std::span<const std::int64_t> all(sums);
-    grid_.sample(time, all.first(cells), c_.h());
-    if (thermal_) thermal_->sample(time, before, all.subspan(cells));
+    grid_.sample(time, sums, c_.h());
+    if (thermal_) thermal_->sample(time, before, sums);
     sampled(time);
 }
 

@@ -34,10 +34,10 @@ public:
     // Whether maybe_sample would sample at this time.
     bool due(double time) const { return time >= next_; }
     // A sample in two halves, so that a distributed run needs no gather: the fixed-point sums
-    // of these particles alone at the cavity cells (each cell's metal fraction, and with heat
-    // transfer the thermal map's Shepard sums; the inlet set left out on all processes but
-    // one), then the sample from those sums added over the processes (exactly: they are
-    // integers). maybe_sample is the two on one process.
+    // of these particles alone at the cavity cells (OccupancyGrid::cell_sums: each cell's metal
+    // fraction, and with heat transfer those of the thermal map's fields; the inlet set left
+    // out on all processes but one), then the sample from those sums added over the processes
+    // (exactly: they are integers). maybe_sample is the two on one process.
     std::vector<std::int64_t> part_sums(const Particles<D>& p, bool with_inlet) const;
     void sample_parts(double time, const std::vector<std::int64_t>& sums, bool force = false);
     double fill_fraction() const { return grid_.fill_fraction(); }
