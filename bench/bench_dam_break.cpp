@@ -101,12 +101,15 @@ void register_all() {
                                                                             "particles.smoothing_ratio=" + std::to_string(ratio)}), threads);
                 })->Unit(benchmark::kMillisecond)->Iterations(n >= 80 ? 3 : (n >= 40 ? 5 : 10));
             }
-            // The paper's scheme and the modern preset (numerics.scheme), one step's cost each.
-            for (const std::string scheme : {"paper", "modern"}) {
+            // The paper's scheme, the modern preset (numerics.scheme) and the modern preset with
+            // particle shifting, one step's cost each.
+            for (const std::string scheme : {"paper", "modern", "modern_shifting"}) {
                 const std::string peer = "peer_case/scheme=" + scheme + "/h_over_dp=" + ratio_text(ratio) + "/threads=" + std::to_string(threads);
+                std::vector<std::string> sets{"particles.smoothing_ratio=" + std::to_string(ratio),
+                                              "numerics.scheme=" + scheme.substr(0, scheme.find('_'))};
+                if (scheme == "modern_shifting") sets.push_back("numerics.shifting.enabled=true");
                 benchmark::RegisterBenchmark(peer.c_str(), [=](benchmark::State& st) {
-                    run_steps<3>(st, case_file("bench/peer/ds_dambreak_3d.yaml", {"particles.smoothing_ratio=" + std::to_string(ratio),
-                                                                                  "numerics.scheme=" + scheme}), threads);
+                    run_steps<3>(st, case_file("bench/peer/ds_dambreak_3d.yaml", sets), threads);
                 })->Unit(benchmark::kMillisecond)->Iterations(10);
             }
         }

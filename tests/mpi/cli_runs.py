@@ -4,7 +4,7 @@ paper's last snapshot time: the fill fraction at the paper's four times within 0
 cavity, the melt's mass and count exact, the same pictures, fill map and voids table on 2 and
 4 processes, whose fill samples (and the thermal map's) sum the processes' parts instead of
 gathering the particles; a checkpoint written on 2 processes resumes on 2 (and on 4) to the uninterrupted
-run's results; the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
+run's results; a run with particle shifting, the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
 dam break and the 3D hydrostatic tank are the same on 2 processes; snapshots in per-process pieces
 read back to one process's particles; too many processes for
 a case is refused with a message.
@@ -176,6 +176,14 @@ with tempfile.TemporaryDirectory() as tmp:
     for n in (1, 2):
         run(n if n > 1 else 0, ["run"] + jet[:1] + ["--out", str(tmp / f"jet{n}")] + jet[1:])
     same_bytes(tmp / "jet1", tmp / "jet2", "probes.csv")
+
+    # With particle shifting: its surface pass and its part of the continuity equation read
+    # the neighbours' divergence of position and shifting velocity across the processes.
+    shift = ["--set", "numerics.scheme=modern", "--set", "numerics.shifting.enabled=true"]
+    for n in (1, 2):
+        run(n if n > 1 else 0, ["run", case, "--out", str(tmp / f"shift{n}")] + common + shift)
+    for name in ("series.csv", "fill.vti"):
+        same_bytes(tmp / "shift1", tmp / "shift2", name)
 
     # With heat transfer (a conducting die): the melt's and the die's enthalpy cross the
     # processes with the flow; the temperature at fill, the fronts' meetings and the figures

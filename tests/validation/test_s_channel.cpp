@@ -16,6 +16,7 @@
 #include "sphcast/case/reader.hpp"
 #include "sphcast/output/csv.hpp"
 #include "sphcast/run/fill_monitor.hpp"
+#include "sphcast/run/runner.hpp"
 #include "sphcast/setup/case_setup.hpp"
 #include "sphcast/setup/solver_config.hpp"
 #include "sphcast/solver/simulation.hpp"
@@ -77,6 +78,27 @@ TEST(SChannel, FrontFollowsTheConvergedRunAtTheShippedSpacing) {
                     1e3 * front, 1e3 * converged, 100 * (front / converged - 1));
         EXPECT_NEAR(front / converged, 1.0, 0.05) << "at t = " << t;
     }
+}
+
+// The modern preset (alpha = 0.02) stops at 93.6 ms, 57 % full, its melt clumping under
+// tension (README); with particle shifting it runs to 98 % full, at the time the injected
+// volume says: the melt's particles then take dp^2 each, between 0.9 and 1.1 of the cavity.
+// Measured at the shipped 0.8 mm: 98 % at 146.0 ms with 23 805 particles, 0.932 of the
+// cavity (the paper's scheme 161.0 ms and 1.028; 156 ms is the cavity over the gate's flow);
+// without the shift's part of the continuity equation it was 130.5 ms and 0.833: the melt
+// spread at its rest density. 3 min on 2 threads.
+TEST(SChannel, ModernSchemeWithShiftingFillsToTheEnd) {
+    const Case c = read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/s_channel_2d.yaml",
+                             {"numerics.scheme=modern", "numerics.shifting.enabled=true"});
+    RunOptions o;
+    o.write_files = false;
+    const RunReport r = run_case(c, o);
+    const double volume = r.at("fluid_particles") * c.spacing * c.spacing / r.at("cavity_measure");
+    std::printf("98 %% full: %.4f at %.1f ms with %.0f particles, %.3f of the cavity's volume; density deviation %.1f %%\n",
+                r.at("fill_fraction"), 1e3 * r.at("fill_time"), r.at("fluid_particles"), volume, 100 * r.at("max_density_deviation"));
+    EXPECT_GE(r.at("fill_fraction"), 0.98);
+    EXPECT_NEAR(volume, 1.0, 0.1);
+    EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "sphcast/case/reader.hpp"
@@ -76,6 +77,21 @@ TEST(Validation, PoiseuilleProfile) {
     EXPECT_LT(r.at("poiseuille_l2_final"), 0.02);
     EXPECT_LT(r.at("poiseuille_l2_transient_max"), 0.02);
     EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
+}
+
+// Jet impingement (cases/jet_impingement_2d.yaml: W = 10 mm at 8.7 m/s on a plate): with
+// the modern preset and particle shifting the stagnation pressure is within 5 % of rho0 U^2 / 2
+// and its noise at most 0.6 of the modern preset's without shifting. Measured: +4.5 % and
+// 13.4 % of rho0 U^2 / 2, against -8.3 % and 27.6 % without shifting (the paper's scheme
+// -8.1 % and 19.8 %; the noise is the jet's transverse acoustic mode, README).
+TEST(Validation, JetImpingementWithShifting) {
+    const RunReport modern = run_shipped_case("jet_impingement_2d", {"numerics.scheme=modern"});
+    const RunReport shifted = run_shipped_case("jet_impingement_2d", {"numerics.scheme=modern", "numerics.shifting.enabled=true"});
+    std::printf("stagnation pressure %+.1f %%, noise %.1f %% with shifting; %+.1f %%, %.1f %% without\n",
+                100 * shifted.at("stagnation_error"), 100 * shifted.at("stagnation_noise"), 100 * modern.at("stagnation_error"),
+                100 * modern.at("stagnation_noise"));
+    EXPECT_LT(std::abs(shifted.at("stagnation_error")), 0.05);
+    EXPECT_LT(shifted.at("stagnation_noise"), 0.6 * modern.at("stagnation_noise"));
 }
 
 }  // namespace

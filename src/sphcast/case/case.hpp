@@ -149,6 +149,10 @@ struct Case {
     double xsph_epsilon = 0.3;     // Eq. 21 (0 disables)
     bool mls = true;
     int mls_interval = 30;         // steps between MLS re-initialisations, Eqs. 16-20
+    bool shifting = false;         // particle shifting (physics/particle_shifting.hpp)
+    double shifting_coefficient = 2.0;
+    double shifting_anti_clumping = 0.2;
+    double shifting_surface_threshold = 1.5;  // 2.4 in 3D (the schema's default)
     double cfl_factor = 0.4;       // lambda1, Eq. 15
     double force_factor = 0.25;    // lambda2, Eq. 15
     double viscous_factor = 0.125; // dt <= factor * h^2 / nu

@@ -103,6 +103,22 @@ std::vector<CaseKey> make_table() {
         {.path = "numerics.mls.interval", .type = integer, .default_yaml = "30",
          .min = at_least(1), .doc = "Steps between MLS re-initialisations.",
          .field = SPHCAST_FIELD(c.mls_interval)},
+        {.path = "numerics.shifting.enabled", .type = boolean, .default_yaml = "false",
+         .doc = "Particle shifting: the melt also drifts down its concentration gradient G at -A h U G, U its speed "
+                "(Skillen et al. 2013, with the anti-clumping term of Sun et al. 2017), only along the "
+                "free surface where it is within reach of one.",
+         .field = SPHCAST_FIELD(c.shifting)},
+        {.path = "numerics.shifting.coefficient", .type = number, .default_yaml = "2", .min = above(0),
+         .max = at_most(10), .doc = "A, the shifting's diffusion coefficient over h U dt (U the particle's speed).",
+         .field = SPHCAST_FIELD(c.shifting_coefficient)},
+        {.path = "numerics.shifting.anti_clumping", .type = number, .default_yaml = "0.2", .min = at_least(0),
+         .max = at_most(1), .doc = "R, the weight of (W_ij / W(dp))^4 in the concentration gradient.",
+         .field = SPHCAST_FIELD(c.shifting_anti_clumping)},
+        {.path = "numerics.shifting.surface_threshold", .type = number, .default_yaml = "1.5", .default_3d = "2.4",
+         .min = above(0), .max = at_most(3),
+         .doc = "Divergence of position below which a melt particle is on the free surface (the dimension "
+                "inside the melt, about 1.25 in 2D and 2.0 in 3D on a flat surface's row).",
+         .field = SPHCAST_FIELD(c.shifting_surface_threshold)},
         {.path = "numerics.time_step.cfl_factor", .type = number, .default_yaml = "0.4",
          .min = above(0), .max = at_most(1), .doc = "Courant factor on h / c0.",
          .field = SPHCAST_FIELD(c.cfl_factor)},

@@ -5,9 +5,10 @@
 //
 // Each integrated field Q keeps Q_half at t - dt/2 and Q at t. After the rates at t are summed
 // and dt is known, advance() takes Q_half across t (Eq. 12; Eq. 10 on the first step, from the
-// initial state that Q_half holds at t0), moves the particles with the new half-step velocity
-// and the XSPH correction (Eq. 21), and predicts Q at t + dt from the same rates (Eq. 11, which
-// the paper evaluates at the start of the next step; the same numbers, one loop fewer).
+// initial state that Q_half holds at t0), moves the particles with the new half-step velocity,
+// the XSPH correction (Eq. 21) and the shifting velocity (physics/particle_shifting.hpp), and
+// predicts Q at t + dt from the same rates (Eq. 11, which the paper evaluates at the start of
+// the next step; the same numbers, one loop fewer).
 #include <cstddef>
 #include <vector>
 
@@ -31,11 +32,12 @@ void leapfrog_advance(ParticleGroup& g, double dt_prev, double dt) {
     }
     const bool moves = g.has("velocity_half");
     if (fields.empty() && !moves) return;
-    VectorRef<D> x, v_half, xsph;
+    VectorRef<D> x, v_half, xsph, shift;
     if (moves) {
         x = vector_field<D>(g, "position");
         v_half = vector_field<D>(g, "velocity_half");
         if (g.has("xsph_velocity")) xsph = vector_field<D>(g, "xsph_velocity");
+        if (g.has("shifting_velocity")) shift = vector_field<D>(g, "shifting_velocity");
     }
     const real drift = real(dt);
     for_each_particle(g.size(), [&](std::size_t i) {
@@ -44,8 +46,8 @@ void leapfrog_advance(ParticleGroup& g, double dt_prev, double dt) {
             q.q[i] = q.q_half[i] + half * q.rate[i];   // Eq. 11, for the next step
         }
         if (!moves) return;
-        for (int a = 0; a < D; ++a)                  // Eqs. 10, 12 and 21
-            x.c[a][i] += (v_half.c[a][i] + (xsph.c[a] ? xsph.c[a][i] : real(0))) * drift;
+        for (int a = 0; a < D; ++a)                  // Eqs. 10, 12 and 21, and particle shifting
+            x.c[a][i] += (v_half.c[a][i] + (xsph.c[a] ? xsph.c[a][i] : real(0)) + (shift.c[a] ? shift.c[a][i] : real(0))) * drift;
     });
 }
 

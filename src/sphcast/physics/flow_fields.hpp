@@ -14,6 +14,7 @@ struct FlowFieldOptions {
     bool viscous = true;  // strain rates for the viscous term of Eq. 6
     bool xsph = true;     // the XSPH velocity of Eq. 21
     bool no_slip = true;  // walls carry an extrapolated velocity and strain rate
+    bool shifting = false;  // the melt's shifting velocity (physics/particle_shifting.hpp)
 };
 
 template <int D>
@@ -32,6 +33,10 @@ void declare_flow_fields(Particles<D>& p, const FlowFieldOptions& o) {
     p.fluid.declare_integrated("density", 1, "density_rate", true);
     if (o.xsph) p.fluid.declare({"xsph_velocity", FieldType::f32, vec, FieldRole::derived, false, ""});
     if (o.viscous) p.fluid.declare({"strain_rate", FieldType::f32, tensor, FieldRole::derived, false, ""});
+    if (o.shifting) {
+        p.fluid.declare({"shifting_velocity", FieldType::f32, vec, FieldRole::derived, false, ""});
+        p.fluid.declare({"position_divergence", FieldType::f32, 1, FieldRole::derived, false, ""});
+    }
     // The inlet set: placed and moved by the inlet; its density and pressure are the fluid's
     // extrapolated to it (physics/wall_pressure.hpp) and pass to the fluid rows it spawns.
     common(p.inlet, FieldRole::state);
@@ -63,6 +68,8 @@ enum FlowRead : unsigned {
     reads_sees_fluid = 1u << 6,
     reads_control_row = 1u << 7,
     reads_viscosity = 1u << 8,
+    reads_position_divergence = 1u << 9,
+    reads_shifting_velocity = 1u << 10,
 };
 
 template <int D>
@@ -73,8 +80,8 @@ struct FlowView {
     ScalarRef density, pressure, mass;
     TensorRef<D> strain_rate;
     // fluid only
-    VectorRef<D> acceleration, xsph_velocity;
-    ScalarRef density_rate;
+    VectorRef<D> acceleration, xsph_velocity, shifting_velocity;
+    ScalarRef density_rate, position_divergence;
     ScalarRef viscosity;  // with heat transfer: each particle's (physics/mushy_viscosity.hpp)
     // walls only
     VectorRef<D> wall_normal;
@@ -96,6 +103,8 @@ struct FlowView {
         if (reads & reads_sees_fluid) f(v.sees_fluid.v);
         if (reads & reads_control_row) f(v.control_row.v);
         if (reads & reads_viscosity) f(v.viscosity.v);
+        if (reads & reads_position_divergence) f(v.position_divergence.v);
+        if (reads & reads_shifting_velocity) for (int a = 0; a < D; ++a) f(v.shifting_velocity.c[a]);
     }
     // The particles this process computes.
     Targets targets() const { return {size, halo}; }
@@ -104,9 +113,10 @@ struct FlowView {
     static constexpr int columns(unsigned reads) {
         int n = 0;
         if (reads & reads_velocity) n += D;
+        if (reads & reads_shifting_velocity) n += D;
         if (reads & reads_strain_rate) n += sym_size<D>;
         for (unsigned bit : {reads_density, reads_pressure, reads_mass, reads_wall_depth, reads_sees_fluid, reads_control_row,
-                             reads_viscosity})
+                             reads_viscosity, reads_position_divergence})
             n += (reads & bit) ? 1 : 0;
         return n;
     }
@@ -126,7 +136,9 @@ FlowView<D> flow_view(ParticleGroup& g) {
     if (g.has("strain_rate")) v.strain_rate = tensor_field<D>(g, "strain_rate");
     vec("acceleration", v.acceleration);
     vec("xsph_velocity", v.xsph_velocity);
+    vec("shifting_velocity", v.shifting_velocity);
     sca("density_rate", v.density_rate);
+    sca("position_divergence", v.position_divergence);
     vec("wall_normal", v.wall_normal);
     sca("wall_depth", v.wall_depth);
     sca("sees_fluid", v.sees_fluid);

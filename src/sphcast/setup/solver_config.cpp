@@ -22,6 +22,7 @@ SolverConfig solver_config_of(const Case& c) {
     s.xsph_epsilon = c.xsph_epsilon;
     s.mls = c.mls;
     s.mls_interval = c.mls_interval;
+    s.shifting = {c.shifting, c.shifting_coefficient, c.shifting_anti_clumping, c.shifting_surface_threshold};
     s.no_slip = c.wall_slip == WallSlip::no_slip;
     s.wall_pressure = c.wall_pressure;
     s.lj = {real(c.lj_strength * c.max_velocity * c.max_velocity), real(c.lj_r0_ratio * c.spacing), c.lj_n1, c.lj_n2};

@@ -22,6 +22,14 @@ enum class DensityDiffusionChoice { none, molteni, fourtakas };
 // Eq. 6, the artificial viscosity and the density diffusion between fluid particles.
 enum class FluxChoice { paper, riemann };
 
+// Particle shifting (physics/particle_shifting.hpp).
+struct ShiftingConfig {
+    bool enabled = false;
+    double coefficient = 2;           // A in u_s = -A h |v| G
+    double anti_clumping = 0.2;       // R
+    double surface_threshold = 1.5;   // div r below which a particle is on the free surface
+};
+
 struct OutletBox {
     std::array<double, 3> min{}, max{};
 };
@@ -58,6 +66,7 @@ struct SolverConfig {
     double density_diffusion_delta = 0.1;
     bool mls = true;               // Eqs. 16-20 every mls_interval steps
     int mls_interval = 30;
+    ShiftingConfig shifting;
     bool no_slip = true;           // walls extrapolate the fluid velocity (physics/no_slip.hpp)
     bool wall_pressure = true;     // walls carry the fluid's extrapolated pressure
     LennardJonesWall lj;           // Eq. 9

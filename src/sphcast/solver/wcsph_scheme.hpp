@@ -4,8 +4,8 @@
 // artificial viscosity, Tait's equation of state, Lennard-Jones walls (which here also carry
 // the fluid's pressure and, for no-slip, its extrapolated velocity), XSPH and the MLS density
 // filter; and as options the density diffusion of Molteni & Colagrossi (2009) or Fourtakas et
-// al. (2019) in the continuity equation and the Wendland C2 kernel (the kernel is the class's
-// template parameter). The passes of a step, in order (rates()):
+// al. (2019) in the continuity equation, particle shifting and the Wendland C2 kernel (the
+// kernel is the class's template parameter). The passes of a step, in order (rates()):
 //
 //   every mls_interval steps  MLS density of the melt               Eqs. 16-20
 //   per particle              Tait pressure of the melt             Eq. 8
@@ -14,12 +14,15 @@
 //   melt <- all               density rate (and its diffusion),     Eqs. 5, 6, 7, 9, 21, 14
 //                             strain rate, pressure and artificial
 //                             viscosity, walls' Eq. 9, XSPH, Courant limit
+//                             and the concentration gradient for particle shifting
+//   melt near a free surface  shifting along it                     (physics/particle_shifting.hpp)
+//   melt <- all               the shift's part of Eq. 5             (physics/particle_shifting.hpp)
 //   walls, inlet <- all       strain rate (no-slip walls, inlet)    (for Eq. 6)
 //   melt <- all               viscous stress                        Eq. 6, then the force limit of Eq. 14
 //
 // Which terms act between which groups is written out in the constructor; the options
-// (artificial viscosity, XSPH, density diffusion, no-slip, wall pressure) are resolved there
-// once, into compile-time term lists, so no neighbour loop tests them.
+// (artificial viscosity, XSPH, density diffusion, shifting, no-slip, wall pressure) are resolved
+// there once, into compile-time term lists, so no neighbour loop tests them.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -40,6 +43,7 @@
 #include "sphcast/physics/mls.hpp"
 #include "sphcast/physics/momentum.hpp"
 #include "sphcast/physics/no_slip.hpp"
+#include "sphcast/physics/particle_shifting.hpp"
 #include "sphcast/physics/riemann.hpp"
 #include "sphcast/physics/strain_rate.hpp"
 #include "sphcast/physics/wall_pressure.hpp"
@@ -62,6 +66,8 @@ public:
         Vec<D, R> acceleration{};               // Eqs. 6 (pressure), 7, 9
         Vec<D, R> xsph{};                       // Eq. 21
         R max_approach{};                       // max_j -phi_ij, Eq. 14
+        Vec<D, R> shift_gradient{}, concentration_gradient{};  // particle shifting
+        R position_divergence{};
     };
     // The strain rate of a wall or inlet particle.
     template <class R>
@@ -76,6 +82,16 @@ public:
         R mu_over_rho2_i;
         SymTensor<D, R> eps_i;
         Vec<D, R> acceleration{};
+    };
+    template <class R>
+    struct SurfaceSums {  // shifting near a free surface
+        R surface_weight{};
+        Vec<D, R> towards_surface{};
+    };
+    template <class R>
+    struct ShiftSums {  // the shift in the continuity equation
+        Vec<D, R> shift_i;
+        R density_rate{};
     };
     template <class R>
     struct ShepardSums {  // wall pressure
@@ -100,12 +116,14 @@ public:
         // 0-2: the paper's flux with the density diffusion of that DensityDiffusionChoice; 3: Riemann.
         const int flux = c.flux == FluxChoice::riemann ? 3 : int(c.density_diffusion);
         const RiemannFlux riemann{eos_};
+        const ParticleShifting shifting{real(c.shifting.anti_clumping), 1 / kernel_.value(real(c.spacing))};
         const WallRepulsion walls{c.lj};
         const InletRepulsion control{c.lj};
         // Pass 1 for the melt: what acts from each group.
         with_choice<4>([&](auto flux_kind) {
-        with_flags([&](auto use_av, auto use_xsph) {
+        with_flags([&](auto use_av, auto use_xsph, auto use_shifting) {
             constexpr int kind = decltype(flux_kind)::value;
+            constexpr bool with_shifting = decltype(use_shifting)::value;
             constexpr bool with_riemann = kind == 3, with_paper = !with_riemann;
             constexpr bool with_av = decltype(use_av)::value && with_paper, with_xsph = decltype(use_xsph)::value;
             constexpr bool with_diffusion = kind == int(DensityDiffusionChoice::molteni);
@@ -115,7 +133,7 @@ public:
                 gather(s, i, x, kernel_, source(grid, j, self), StrainRate{}, term_if<with_paper>(Continuity{}),
                        term_if<with_paper>(PressureGradient{}), term_if<with_av>(av), term_if<with_riemann>(riemann),
                        term_if<with_xsph>(xsph), term_if<with_diffusion>(molteni), term_if<with_hydrostatic>(fourtakas),
-                       more...);
+                       term_if<with_shifting>(shifting), more...);
             };
             from_fluid_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
                 moving(s, i, x, nb_->fluid, fluid_, true);
@@ -123,20 +141,20 @@ public:
             from_inlet_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
                 moving(s, i, x, nb_->inlet, inlet_, false, control);
             };
-        }, c.artificial_viscosity, c.xsph_epsilon > 0);
+        }, c.artificial_viscosity, c.xsph_epsilon > 0, c.shifting.enabled);
         }, flux);
-        with_flags([&](auto use_wall_pressure, auto use_no_slip) {
+        with_flags([&](auto use_wall_pressure, auto use_no_slip, auto use_shifting) {
             constexpr bool pushes = decltype(use_wall_pressure)::value, shears = decltype(use_no_slip)::value;
             from_wall_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
                 gather(s, i, x, kernel_, source(nb_->wall, wall_, false), walls,
                        term_if<pushes>(ContinuityAgainstWalls{}), term_if<pushes>(PressureGradient{}),
-                       term_if<shears>(StrainRate{}));
+                       term_if<shears>(StrainRate{}), term_if<decltype(use_shifting)::value>(shifting));
             };
-        }, c.wall_pressure, c.no_slip);
+        }, c.wall_pressure, c.no_slip, c.shifting.enabled);
     }
 
     void declare_fields(Particles<D>& p) const override {
-        declare_flow_fields(p, FlowFieldOptions{viscous(), c_.xsph_epsilon > 0, c_.no_slip});
+        declare_flow_fields(p, FlowFieldOptions{viscous(), c_.xsph_epsilon > 0, c_.no_slip, c_.shifting.enabled});
     }
 
     real support() const override { return kernel_.support(); }
@@ -162,8 +180,15 @@ public:
         }
         if (c_.no_slip) no_slip_velocities(p);
         std::tie(limits.courant, limits.force) = fluid_rates();                           // Eqs. 5-7, 9, 21, 14
+        if (viscous() && c_.shifting.enabled) refresh_halo(halo, p.fluid, {"strain_rate", "position_divergence"});
+        else if (viscous()) refresh_halo(halo, p.fluid, {"strain_rate"});
+        else if (c_.shifting.enabled) refresh_halo(halo, p.fluid, {"position_divergence"});
+        if (c_.shifting.enabled) {
+            shifting_near_free_surface();
+            refresh_halo(halo, p.fluid, {"shifting_velocity"});
+            shift_in_continuity();
+        }
         if (viscous()) {
-            refresh_halo(halo, p.fluid, {"strain_rate"});
             boundary_strain_rates();
             if (c_.no_slip) refresh_halo(halo, p.wall, {"strain_rate"});
             refresh_halo(halo, p.inlet, {"strain_rate"});
@@ -291,8 +316,54 @@ private:
                 for (int a = 0; a < D; ++a) xs[a] = total(s.xsph[a]);
                 f.xsph_velocity.set(i, xs);
             }
+            if (f.shifting_velocity.c[0]) {
+                const real divergence = total(s.position_divergence);
+                Vec<D> g, normal;
+                for (int a = 0; a < D; ++a) {
+                    g[a] = total(s.shift_gradient[a]);
+                    normal[a] = total(s.concentration_gradient[a]);
+                }
+                f.position_divergence[i] = divergence;
+                const Vec<D> u = shifting_velocity<D>(shift_a_h(), f.velocity[i], g);
+                f.shifting_velocity.set(i, divergence < real(c_.shifting.surface_threshold) ? along_surface(u, normal) : u);
+            }
             return std::pair{courant_time_step(kernel_.h, eos_.sound_speed(rho), alpha, beta, largest(s.max_approach)),
                              force_time_step(kernel_.h, norm(acc))};
+        });
+    }
+
+    real shift_a_h() const { return real(c_.shifting.coefficient) * kernel_.h; }
+
+    // Particles with a free-surface particle within reach shift only along the surface, whose
+    // normal points towards those particles (pass 1 did this for the surface particles).
+    void shifting_near_free_surface() {
+        const FlowView<D>& f = fluid_;
+        const real threshold = real(c_.shifting.surface_threshold);
+        std::vector<char> surface(f.size);
+        for_each_particle(f.size, [&](std::size_t i) { surface[i] = f.position_divergence[i] < threshold; });
+        const std::vector<char> near = nb_->fluid.dilate(nb_->fluid.cells_holding(surface));
+        const TowardsFreeSurface term{threshold};
+        for_each_particle_balanced(f.targets(), [&](std::size_t i) {
+            if (surface[i] || !near_fluid(near, nb_->fluid, f, i)) return;
+            SurfaceSums<Pack> s;
+            gather(s, i, f.position[i], kernel_, source(nb_->fluid, fluid_, true), term);
+            if (!(total(s.surface_weight) > 0)) return;
+            Vec<D> normal;
+            for (int a = 0; a < D; ++a) normal[a] = total(s.towards_surface[a]);
+            f.shifting_velocity.set(i, along_surface(f.shifting_velocity[i], normal));
+        });
+    }
+
+    void shift_in_continuity() {
+        const FlowView<D>& f = fluid_;
+        for_each_particle_balanced(f.targets(), [&](std::size_t i) {
+            ShiftSums<Pack> s;
+            s.shift_i = broadcast<Pack>(f.shifting_velocity[i]);
+            const Vec<D> x = f.position[i];
+            gather(s, i, x, kernel_, source(nb_->fluid, fluid_, true), ShiftInContinuity<true>{});
+            gather(s, i, x, kernel_, source(nb_->inlet, inlet_, false), ShiftInContinuity<false>{});
+            gather(s, i, x, kernel_, source(nb_->wall, wall_, false), ShiftInContinuity<false>{});
+            f.density_rate[i] += total(s.density_rate);
         });
     }
 
