@@ -141,7 +141,7 @@ private:
     double last_imbalance_ = 0;
     mutable double comm_seconds_ = 0;
     mutable std::size_t messages_ = 0, bytes_sent_ = 0, collectives_ = 0;  // point-to-point sends, their bytes, allreduces
-    mutable std::size_t gathers_ = 0;  // of every particle on process 0 (outputs, checkpoints, samples of the thermal map)
+    mutable std::size_t gathers_ = 0;  // of every particle on process 0 (snapshots, the summary, checkpoints, validation probes)
     mutable std::vector<Bytes> send_bytes_, recv_bytes_;  // per process, reused every step
     std::vector<char> flags_;                             // per particle, reused every step
 };

@@ -46,6 +46,15 @@ struct Staging {
 
 namespace detail {
 
+// This thread's staging buffers for `Columns` columns, shared by every gather that stages as
+// many: thread-local storage lives on each thread's stack, and one buffer per gather (there
+// are hundreds) took 3 MB of every OpenMP thread's stack.
+template <int D, int Columns>
+Staging<D, Columns>& staging() {
+    thread_local Staging<D, Columns> st;
+    return st;
+}
+
 // Runs the terms on staged neighbours [0, count) (count a multiple of the pack width unless
 // it is the last call for this particle).
 template <int D, class Kernel, class Sums, class View, class Stage, class... Terms>
@@ -86,10 +95,10 @@ SPHCAST_FLATTEN void gather(Sums& s, std::size_t i, const Vec<D>& x_i, const Ker
     constexpr unsigned reads = (Terms::reads | ... | 0u);
     constexpr int columns = View::columns(reads);
     using Stage = Staging<D, columns>;
-    thread_local Stage st;
+    Stage& st = detail::staging<D, columns>();
     // A view of the source's fields pointing at this thread's staged copies (set up once),
     // and the source columns to copy.
-    thread_local const View staged = [] {
+    thread_local const View staged = [&] {
         View v{};
         int c = 0;
         v.for_each_column(reads, [&](auto& col) { col = st.column[c++]; });
