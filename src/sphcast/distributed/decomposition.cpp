@@ -77,7 +77,7 @@ std::vector<Column*> all_columns(ParticleGroup& g) {
         for (int k = 0; k < g.spec(f).components; ++k) cols.push_back(&g.column(f, k));
     return cols;
 }
-std::vector<Column*> named_columns(ParticleGroup& g, std::initializer_list<const char*> fields) {
+std::vector<Column*> named_columns(ParticleGroup& g, const FieldNames& fields) {
     std::vector<Column*> cols;
     for (const char* name : fields) {
         if (!g.has(name)) continue;
@@ -555,7 +555,7 @@ void Decomposition<D>::finish_step(Particles<D>& p, std::size_t spawned) {
 }
 
 template <int D>
-void Decomposition<D>::refresh(ParticleGroup& g, std::initializer_list<const char*> fields) const {
+void Decomposition<D>::refresh(ParticleGroup& g, const FieldNames& fields) const {
     if (g.name() == "inlet") {
         refresh_inlet(g, fields);
         return;
@@ -612,7 +612,7 @@ void Decomposition<D>::from_owners(int dim, const std::vector<double>& points, s
 // The inlet set is on every process: the owner of each inlet particle's place sends its values
 // to all.
 template <int D>
-void Decomposition<D>::refresh_inlet(ParticleGroup& g, std::initializer_list<const char*> fields) const {
+void Decomposition<D>::refresh_inlet(ParticleGroup& g, const FieldNames& fields) const {
     const std::vector<Column*> cols = named_columns(g, fields);
     if (cols.empty() || g.empty()) return;
     const VectorRef<D> x = vector_field<D>(g, "position");

@@ -75,7 +75,7 @@ public:
     CellLattice<D> lattice(const ParticleGroup& g) const override;
     void sorted(const ParticleGroup& g, const std::vector<std::uint32_t>& order) override;
     void finish_step(Particles<D>& p, std::size_t spawned) override;
-    void refresh(ParticleGroup& g, std::initializer_list<const char*> fields) const override;
+    void refresh(ParticleGroup& g, const FieldNames& fields) const override;
     void from_owners(int dim, const std::vector<double>& points, std::vector<double>& values) const override;
     std::size_t owned(const Particles<D>& p) const override;
     double min(double v) const override { return reduce(v, MPI_MIN); }
@@ -119,7 +119,7 @@ private:
     // and returns the first index and count of each process's particles.
     std::vector<std::pair<std::size_t, std::size_t>> send_particles(ParticleGroup& g,
                                                                      const std::vector<std::vector<std::uint32_t>>& to);
-    void refresh_inlet(ParticleGroup& g, std::initializer_list<const char*> fields) const;
+    void refresh_inlet(ParticleGroup& g, const FieldNames& fields) const;
     GroupHalo* halo_of(const ParticleGroup& g);
     const GroupHalo* halo_of(const ParticleGroup& g) const;
     double reduce(double v, MPI_Op op) const;

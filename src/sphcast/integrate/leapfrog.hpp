@@ -40,6 +40,7 @@ void leapfrog_advance(ParticleGroup& g, double dt_prev, double dt) {
         if (g.has("shifting_velocity")) shift = vector_field<D>(g, "shifting_velocity");
     }
     const real drift = real(dt);
+    const auto or_zero = [](const VectorRef<D>& u, int a, std::size_t i) { return u.c[a] ? u.c[a][i] : real(0); };
     for_each_particle(g.size(), [&](std::size_t i) {
         for (const Integrated& q : fields) {
             q.q_half[i] += kick * q.rate[i];            // Eqs. 10, 12
@@ -47,7 +48,7 @@ void leapfrog_advance(ParticleGroup& g, double dt_prev, double dt) {
         }
         if (!moves) return;
         for (int a = 0; a < D; ++a)                  // Eqs. 10, 12 and 21, and particle shifting
-            x.c[a][i] += (v_half.c[a][i] + (xsph.c[a] ? xsph.c[a][i] : real(0)) + (shift.c[a] ? shift.c[a][i] : real(0))) * drift;
+            x.c[a][i] += (v_half.c[a][i] + or_zero(xsph, a, i) + or_zero(shift, a, i)) * drift;
     });
 }
 

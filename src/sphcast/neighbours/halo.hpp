@@ -5,7 +5,6 @@
 // neither: Neighbours::halo is null and the grid is laid over the group's own particles.
 #include <algorithm>
 #include <cstddef>
-#include <initializer_list>
 #include <vector>
 
 #include "sphcast/core/particle_group.hpp"
@@ -39,12 +38,15 @@ CellLattice<D> lattice_of(const VectorRef<D>& x, std::size_t n) {
     return l;
 }
 
+// Names of the fields a refresh carries.
+using FieldNames = std::vector<const char*>;
+
 class Halo {
 public:
     virtual ~Halo() = default;
     // The ghost copies in group g take their owners' current values of these fields; a pass
     // calls it after writing a field that a later pass reads of its neighbours.
-    virtual void refresh(ParticleGroup& g, std::initializer_list<const char*> fields) const = 0;
+    virtual void refresh(ParticleGroup& g, const FieldNames& fields) const = 0;
     // Collective: values[k] becomes what the process owning point k (dim coordinates each in
     // points) computed there; a model sampling points (pressure probes) is right only there,
     // where every particle within a support is present.
@@ -52,7 +54,7 @@ public:
 };
 
 // Refreshes where there is a halo (a distributed run); nothing in a serial one.
-inline void refresh_halo(const Halo* halo, ParticleGroup& g, std::initializer_list<const char*> fields) {
+inline void refresh_halo(const Halo* halo, ParticleGroup& g, const FieldNames& fields) {
     if (halo) halo->refresh(g, fields);
 }
 

@@ -25,6 +25,7 @@
 #include <cmath>
 
 #include "sphcast/neighbours/pair.hpp"
+#include "sphcast/physics/continuity.hpp"
 #include "sphcast/physics/flow_fields.hpp"
 
 namespace sphcast {
@@ -73,7 +74,7 @@ struct ShiftInContinuity {
     void pair(S& s, const Pair<D, R>& p, const FlowView<D>& j) const {
         Vec<D, R> relative = s.shift_i;
         if constexpr (Shifts) relative = relative - p.of(j.shifting_velocity);
-        add_where(p.near, s.density_rate, p.of(j.mass) * dot(relative, p.grad_w()));
+        add_where(p.near, s.density_rate, continuity_density_rate(p.of(j.mass), relative, p.grad_w()));
     }
 };
 

@@ -108,6 +108,8 @@ public:
     explicit WcsphScheme(const SolverConfig& c)
         : c_(c), kernel_(real(c.h)), eos_(real(c.rest_density), real(c.sound_speed), real(c.gamma)) {
         for (int a = 0; a < D; ++a) gravity_[a] = real(c.gravity[a]);
+        if (viscous()) read_after_fluid_pass_.push_back("strain_rate");
+        if (c.shifting.enabled) read_after_fluid_pass_.push_back("position_divergence");
         const ArtificialViscosity av{real(c.h), real(c.av_alpha), real(c.av_beta), eos_};
         const Xsph xsph{real(c.xsph_epsilon)};
         const real delta = real(c.density_diffusion_delta);
@@ -180,9 +182,7 @@ public:
         }
         if (c_.no_slip) no_slip_velocities(p);
         std::tie(limits.courant, limits.force) = fluid_rates();                           // Eqs. 5-7, 9, 21, 14
-        if (viscous() && c_.shifting.enabled) refresh_halo(halo, p.fluid, {"strain_rate", "position_divergence"});
-        else if (viscous()) refresh_halo(halo, p.fluid, {"strain_rate"});
-        else if (c_.shifting.enabled) refresh_halo(halo, p.fluid, {"position_divergence"});
+        refresh_halo(halo, p.fluid, read_after_fluid_pass_);
         if (c_.shifting.enabled) {
             shifting_near_free_surface();
             refresh_halo(halo, p.fluid, {"shifting_velocity"});
@@ -434,6 +434,8 @@ private:
     Kernel kernel_;
     TaitEquationOfState eos_;
     Vec<D> gravity_{};
+    // What the fluid pass writes that a later pass reads of its neighbours.
+    FieldNames read_after_fluid_pass_;
     const Neighbours<D>* nb_ = nullptr;
     FlowView<D> fluid_, inlet_, wall_;
     std::function<void(FluidSums<Pack>&, std::size_t, const Vec<D>&)> from_fluid_, from_inlet_, from_wall_;
