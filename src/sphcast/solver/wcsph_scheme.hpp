@@ -16,9 +16,10 @@
 //                             viscosity, walls' Eq. 9, XSPH, Courant limit
 //                             and the concentration gradient for particle shifting
 //   melt near a free surface  shifting along it                     (physics/particle_shifting.hpp)
-//   melt <- all               the shift's part of Eq. 5             (physics/particle_shifting.hpp)
+//   melt <- all               the shift's part of Eq. 5 (inviscid)  (physics/particle_shifting.hpp)
 //   walls, inlet <- all       strain rate (no-slip walls, inlet)    (for Eq. 6)
-//   melt <- all               viscous stress                        Eq. 6, then the force limit of Eq. 14
+//   melt <- all               viscous stress (and the shift's part  Eq. 6, then the force limit of Eq. 14
+//                             of Eq. 5: one pass fewer)
 //
 // Which terms act between which groups is written out in the constructor; the options
 // (artificial viscosity, XSPH, density diffusion, shifting, no-slip, wall pressure) are resolved
@@ -82,6 +83,8 @@ public:
         R mu_over_rho2_i;
         SymTensor<D, R> eps_i;
         Vec<D, R> acceleration{};
+        Vec<D, R> shift_i{};   // with particle shifting, its part of Eq. 5
+        R density_rate{};
     };
     template <class R>
     struct SurfaceSums {  // shifting near a free surface
@@ -186,7 +189,7 @@ public:
         if (c_.shifting.enabled) {
             shifting_near_free_surface();
             refresh_halo(halo, p.fluid, {"shifting_velocity"});
-            shift_in_continuity();
+            if (!viscous()) shift_in_continuity();  // else in the viscous pass, over the same neighbours
         }
         if (viscous()) {
             boundary_strain_rates();
@@ -388,11 +391,16 @@ private:
     // returns the smallest force limit of Eq. 14.
     // The melt's own viscosity is one number, or with heat transfer each particle's (set by the
     // model's state pass, solver/heat_transfer.hpp); the inlet and the walls stay liquid.
+    // With particle shifting the pass also adds the shift's part of Eq. 5, over the same neighbours.
     double viscous_rates() {
-        return fluid_.viscosity.v ? viscous_rates(ViscousStress<true>{}) : viscous_rates(ViscousStress<false>{real(c_.viscosity)});
+        return with_flags([&](auto shifts) {
+            constexpr bool with_shifting = decltype(shifts)::value;
+            return fluid_.viscosity.v ? viscous_rates<with_shifting>(ViscousStress<true>{})
+                                      : viscous_rates<with_shifting>(ViscousStress<false>{real(c_.viscosity)});
+        }, c_.shifting.enabled);
     }
 
-    template <class MeltTerm>
+    template <bool Shifts, class MeltTerm>
     double viscous_rates(const MeltTerm& melt) {
         const FlowView<D>& f = fluid_;
         const ViscousStress<false> term{real(c_.viscosity)};
@@ -403,10 +411,15 @@ private:
             s.mu_over_rho2_i = (f.viscosity.v ? f.viscosity[i] : mu) / (rho * rho);
             const SymTensor<D> eps = f.strain_rate[i];
             for (int k = 0; k < sym_size<D>; ++k) s.eps_i.c[k] = eps.c[k];
+            if constexpr (Shifts) s.shift_i = broadcast<Pack>(f.shifting_velocity[i]);
             const Vec<D> x = f.position[i];
-            gather(s, i, x, kernel_, source(nb_->fluid, fluid_, true), melt);
-            gather(s, i, x, kernel_, source(nb_->inlet, inlet_, false), term);
-            if (c_.no_slip) gather(s, i, x, kernel_, source(nb_->wall, wall_, false), term);
+            const auto shift_from_fluid = term_if<Shifts>(ShiftInContinuity<true>{});
+            const auto shift_from_rest = term_if<Shifts>(ShiftInContinuity<false>{});
+            gather(s, i, x, kernel_, source(nb_->fluid, fluid_, true), melt, shift_from_fluid);
+            gather(s, i, x, kernel_, source(nb_->inlet, inlet_, false), term, shift_from_rest);
+            if (c_.no_slip) gather(s, i, x, kernel_, source(nb_->wall, wall_, false), term, shift_from_rest);
+            else if constexpr (Shifts) gather(s, i, x, kernel_, source(nb_->wall, wall_, false), shift_from_rest);
+            if constexpr (Shifts) f.density_rate[i] += total(s.density_rate);
             Vec<D> acc = f.acceleration[i];
             for (int a = 0; a < D; ++a) acc[a] += total(s.acceleration[a]);
             f.acceleration.set(i, acc);
