@@ -101,6 +101,28 @@ TEST(Occupancy2D, SquareHalfFullGivesHalf) {
     EXPECT_NEAR(g.cavity_measure(), 1.0, 1e-12);
 }
 
+// The metal's share of the volume follows the metal, where the cell count follows the cells:
+// a lattice over the whole box with every fifth particle taken out (a fifth of it air, finer
+// than a cell) leaves each cell about 0.8 full, so every cell counts as metal but the volume is
+// 0.8; half the box full gives half both ways.
+TEST(Occupancy2D, MetalVolumeFractionCountsAirFinerThanACell) {
+    const double dp = 0.02;
+    auto g = unit_box<2>(dp);
+    sample(g, 0.0, lattice<2>(dp, 50, [](const P<2>& x) { return x[1] < 0.5; }), dp);
+    EXPECT_NEAR(g.metal_volume_fraction(), 0.5, 0.01);
+    Cloud<2> porous;
+    const Cloud<2> full = lattice<2>(dp, 50, everywhere<2>);
+    for (std::size_t k = 0; k < full.x.size(); ++k) {
+        const int i = int(full.x[k][0] / dp), j = int(full.x[k][1] / dp);
+        if ((i + 2 * j) % 5 == 0) continue;  // one in five, spread evenly
+        porous.x.push_back(full.x[k]);
+        porous.volume.push_back(full.volume[k]);
+    }
+    sample(g, 1.0, porous, dp);
+    EXPECT_EQ(g.fill_fraction(), 1.0);
+    EXPECT_NEAR(g.metal_volume_fraction(), 0.8, 0.02);
+}
+
 TEST(Occupancy2D, CircleHalfFullGivesHalfWithAnOffsetLattice) {
     // Particles a third of a spacing off the cell centres, so no cell centre sits on a particle.
     const double dp = 0.02;

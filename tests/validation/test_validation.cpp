@@ -80,6 +80,25 @@ TEST(Validation, DamBreak3DFrontModernScheme) {
     expect_front_matches_martin_moyce(run_shipped_case("dam_break_3d", {"numerics.scheme=modern"}), 0.015);
 }
 
+// The Riemann flux (numerics.flux: riemann) on the same checks. Before its mass flux took out
+// the hydrostatic pressure difference and its Courant limit counted the limiter's dissipation
+// (physics/riemann.hpp, WcsphScheme::fluid_rates), the 3D tank went unstable at 14 ms and the
+// 2D one at 0.4 s. Measured: 3D tank bottom +1.49 %, gradient +1.59 %, residual speed 0.93 %;
+// dam break 2D front +1.42 %, shifted 2.39 %, raw 12.9 %, height 2.27 %, density 0.73 %. (The
+// 2D tank holds its pressure, +1.33 %, but keeps 1.86 % of sqrt(g H) in motion: README.)
+TEST(Validation, HydrostaticTank3DRiemannFlux) {
+    const RunReport r = run_shipped_case("hydrostatic_3d", {"numerics.scheme=modern", "numerics.flux=riemann"});
+    EXPECT_LT(std::abs(r.at("hydrostatic_bottom_error")), 0.02);
+    EXPECT_LT(std::abs(r.at("hydrostatic_gradient_error")), 0.05);
+    EXPECT_LT(r.at("hydrostatic_speed_ratio"), 0.01);
+    EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
+    EXPECT_LT(r.at("max_density_deviation"), 0.01);
+}
+
+TEST(Validation, DamBreak2DFrontRiemannFlux) {
+    expect_front_matches_martin_moyce(run_shipped_case("dam_break_2d", {"numerics.scheme=modern", "numerics.flux=riemann"}), 0.01);
+}
+
 // Plane Poiseuille flow (Morris et al. 1997 set-up): the velocity profile within 2 % (L2,
 // relative to the peak) of the start-up series at every output from nu t / L^2 = 0.01 on,
 // and of the steady parabola at nu t / L^2 = 1.
@@ -104,6 +123,19 @@ TEST(Validation, JetImpingementWithShifting) {
                 100 * modern.at("stagnation_noise"));
     EXPECT_LT(std::abs(shifted.at("stagnation_error")), 0.05);
     EXPECT_LT(shifted.at("stagnation_noise"), 0.6 * modern.at("stagnation_noise"));
+}
+
+// The jet's two targets together: the Riemann flux with particle shifting and walls that push
+// with their extrapolated pressure only (a Lennard-Jones strength of 0.001, a backstop; the
+// repulsion added a third of the noise): -1.2 % and 4.3 % of rho0 U^2 / 2. Not a preset: in
+// the 2D tank at rest the shift keeps 9 % of sqrt(g H) in motion (README).
+TEST(Validation, JetImpingementRiemannFluxShiftingPressureWalls) {
+    const RunReport r = run_shipped_case("jet_impingement_2d", {"numerics.scheme=modern", "numerics.flux=riemann",
+                                                                "numerics.shifting.enabled=true", "walls.lj_strength=0.001"});
+    std::printf("stagnation pressure %+.1f %%, noise %.1f %%\n", 100 * r.at("stagnation_error"), 100 * r.at("stagnation_noise"));
+    EXPECT_LT(std::abs(r.at("stagnation_error")), 0.05);
+    EXPECT_LT(r.at("stagnation_noise"), 0.05);
+    EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
 }
 
 }  // namespace

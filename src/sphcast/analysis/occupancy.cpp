@@ -133,6 +133,12 @@ void OccupancyGrid<D>::sample(double time, std::span<const std::int64_t> cell_su
     });
     metal_count_ = 0;
     for (std::size_t c : cavity_list_) metal_count_ += metal_[c];
+    double volume = 0;  // in cavity_list_ order, so the same sum on any thread count
+    for (std::size_t k = 0; k < cavity_list_.size(); ++k) {
+        const double f = double(cell_sums[k * stride]) * fraction_unit;
+        if (full_fraction_[k] > 0) volume += std::min(f / full_fraction_[k], 1.0);
+    }
+    metal_volume_ = volume / double(cavity_list_.size());
 }
 
 template <int D>

@@ -93,6 +93,11 @@ public:
     std::size_t metal_cells() const { return metal_count_; }
     // Metal cavity cells / cavity cells at the latest sample (0 before any sample).
     double fill_fraction() const { return double(metal_count_) / cavity_list_.size(); }
+    // The metal's share of the cavity's volume at the latest sample: the mean over cavity cells
+    // of f / f_full, at most 1 each. A cell at least half full counts whole in fill_fraction(),
+    // so melt broken up finer than a cell (spray, entrained air) shows as fill_fraction() running
+    // ahead of this.
+    double metal_volume_fraction() const { return metal_volume_; }
     // Area (2D) or volume (3D) of the cavity cells.
     double cavity_measure() const { return cavity_list_.size() * layout_.cell_measure(); }
 
@@ -116,6 +121,7 @@ private:
     std::vector<double> fill_time_;
     std::vector<std::size_t> cavity_list_;  // cavity cell indices, ascending
     std::size_t metal_count_ = 0;
+    double metal_volume_ = 0;
     // f_full per cavity cell (same order as cavity_list_), computed for full_h_.
     std::vector<double> full_fraction_;
     double full_h_ = 0;

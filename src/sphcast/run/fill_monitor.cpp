@@ -114,6 +114,7 @@ void FillMonitor<D>::write(const std::filesystem::path& dir, bool pictures, int 
 template <int D>
 void FillMonitor<D>::add_figures(std::map<std::string, double>& f) const {
     f["fill_fraction"] = grid_.fill_fraction();
+    f["metal_volume_fraction"] = grid_.metal_volume_fraction();
     f["cavity_measure"] = grid_.cavity_measure();
     f["cavity_cells"] = double(grid_.cavity_cells());
     f["fill_time"] = time_full_;

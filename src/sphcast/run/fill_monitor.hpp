@@ -41,6 +41,7 @@ public:
     std::vector<std::int64_t> part_sums(const Particles<D>& p, bool with_inlet) const;
     void sample_parts(double time, const std::vector<std::int64_t>& sums, bool force = false);
     double fill_fraction() const { return grid_.fill_fraction(); }
+    double metal_volume_fraction() const { return grid_.metal_volume_fraction(); }
     // The front's flow distance from the gate at the latest sample (m; 0 without a gate).
     double front_distance() const { return front_; }
     bool has_gate() const { return flow_.has_value(); }

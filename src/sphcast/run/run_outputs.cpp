@@ -18,7 +18,7 @@ std::vector<std::string> series_columns(const Case& c) {
                                   "kinetic_energy", "potential_energy", "total_energy", "max_density_deviation",
                                   "max_speed"};
     if (c.inlet.active()) for (const char* k : {"injected_mass", "outflow_mass", "fluid_mass_balance"}) cols.push_back(k);
-    if (!c.geometry_file.file.empty() && c.fill.enabled) cols.push_back("fill_fraction");
+    if (!c.geometry_file.file.empty() && c.fill.enabled) for (const char* k : {"fill_fraction", "metal_volume_fraction"}) cols.push_back(k);
     if (!c.geometry_file.file.empty() && c.fill.enabled && c.inlet.active()) cols.push_back("front_distance");
     return cols;
 }
@@ -54,7 +54,7 @@ void RunOutputs<D>::write(const Simulation<D>& sim, FillMonitor<D>* fill) {
         fill->maybe_sample(sim.time(), p, true);
         fill->record_voids(sim.time());
         fill_fraction = fill->fill_fraction();
-        row.push_back(fill_fraction);
+        row.insert(row.end(), {fill_fraction, fill->metal_volume_fraction()});
         if (fill->has_gate()) row.push_back(fill->front_distance());
     }
     series_.add_row(row);

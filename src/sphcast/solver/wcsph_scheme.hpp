@@ -120,7 +120,7 @@ public:
         const DensityDiffusion<D, true> fourtakas{delta, real(c.h), real(c.sound_speed), gravity_, eos_};
         // 0-2: the paper's flux with the density diffusion of that DensityDiffusionChoice; 3: Riemann.
         const int flux = c.flux == FluxChoice::riemann ? 3 : int(c.density_diffusion);
-        const RiemannFlux riemann{eos_};
+        const RiemannFlux<D> riemann{eos_, gravity_};
         const ParticleShifting shifting{real(c.shifting.anti_clumping), 1 / kernel_.value(real(c.spacing))};
         const WallRepulsion walls{c.lj};
         const InletRepulsion control{c.lj};
@@ -295,8 +295,11 @@ private:
     // limit without the viscous part, which the viscous pass adds).
     std::pair<double, double> fluid_rates() {
         const FlowView<D>& f = fluid_;
-        const bool av = c_.artificial_viscosity;
-        const double alpha = av ? c_.av_alpha : 0, beta = av ? c_.av_beta : 0;
+        // The Riemann flux's dissipation, beta rho c (U_L - U_R) / 2 with its limiter beta <= 1,
+        // is an artificial viscosity of alpha up to 1 in Eq. 14: at the paper's alpha the 3D tank
+        // at rest went unstable within 15 ms.
+        const bool riemann = c_.flux == FluxChoice::riemann, av = c_.artificial_viscosity && !riemann;
+        const double alpha = riemann ? 1.0 : (av ? c_.av_alpha : 0), beta = av ? c_.av_beta : 0;
         return min_pair_over_particles(f.targets(), [&](std::size_t i) {
             FluidSums<Pack> s;
             const real rho = f.density[i];
