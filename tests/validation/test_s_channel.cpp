@@ -97,8 +97,9 @@ TEST(SChannel, ModernSchemeWithShiftingFillsToTheEnd) {
     o.write_files = false;
     const RunReport r = run_case(c, o);
     const double volume = r.at("fluid_particles") * c.spacing * c.spacing / r.at("cavity_measure");
-    std::printf("98 %% full: %.4f at %.1f ms with %.0f particles, %.3f of the cavity's volume; density deviation %.1f %%\n",
-                r.at("fill_fraction"), 1e3 * r.at("fill_time"), r.at("fluid_particles"), volume, 100 * r.at("max_density_deviation"));
+    std::printf("98 %% full: %.4f at %.1f ms with %.0f particles, %.3f of the cavity's volume (metal volume fraction %.3f); "
+                "density deviation %.1f %%\n", r.at("fill_fraction"), 1e3 * r.at("fill_time"), r.at("fluid_particles"), volume,
+                r.at("metal_volume_fraction"), 100 * r.at("max_density_deviation"));
     EXPECT_GE(r.at("fill_fraction"), 0.98);
     EXPECT_GE(volume, 0.8);
     EXPECT_LE(volume, 1.1);
