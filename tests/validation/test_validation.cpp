@@ -20,9 +20,9 @@ RunReport run_shipped_case(const std::string& name, const std::vector<std::strin
     return run_case(c, o);
 }
 
-// Hydrostatic tank 2D: bottom pressure within 2 % of rho0 g H, fluid at rest (< 1 % of sqrt(gH)), no leaks.
-TEST(Validation, HydrostaticTank2D) {
-    const RunReport r = run_shipped_case("hydrostatic_2d");
+// Hydrostatic tank: bottom pressure within 2 % of rho0 g H, its gradient within 5 %, fluid at
+// rest (< 1 % of sqrt(gH)), no leaks, density within 1 %.
+void expect_tank_at_rest(const RunReport& r) {
     EXPECT_LT(std::abs(r.at("hydrostatic_bottom_error")), 0.02);
     EXPECT_LT(std::abs(r.at("hydrostatic_gradient_error")), 0.05);
     EXPECT_LT(r.at("hydrostatic_speed_ratio"), 0.01);
@@ -30,14 +30,13 @@ TEST(Validation, HydrostaticTank2D) {
     EXPECT_LT(r.at("max_density_deviation"), 0.01);
 }
 
+TEST(Validation, HydrostaticTank2D) {
+    expect_tank_at_rest(run_shipped_case("hydrostatic_2d"));
+}
+
 // Hydrostatic tank 3D at H/dp = 20, the same bars.
 TEST(Validation, HydrostaticTank3D) {
-    const RunReport r = run_shipped_case("hydrostatic_3d");
-    EXPECT_LT(std::abs(r.at("hydrostatic_bottom_error")), 0.02);
-    EXPECT_LT(std::abs(r.at("hydrostatic_gradient_error")), 0.05);
-    EXPECT_LT(r.at("hydrostatic_speed_ratio"), 0.01);
-    EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
-    EXPECT_LT(r.at("max_density_deviation"), 0.01);
+    expect_tank_at_rest(run_shipped_case("hydrostatic_3d"));
 }
 
 // Dam-break front against Martin & Moyce: front speed over 1.4 <= T <= 3 within 3 %, RMS
@@ -87,12 +86,7 @@ TEST(Validation, DamBreak3DFrontModernScheme) {
 // dam break 2D front +1.42 %, shifted 2.39 %, raw 12.9 %, height 2.27 %, density 0.73 %. (The
 // 2D tank holds its pressure, +1.33 %, but keeps 1.86 % of sqrt(g H) in motion: README.)
 TEST(Validation, HydrostaticTank3DRiemannFlux) {
-    const RunReport r = run_shipped_case("hydrostatic_3d", {"numerics.scheme=modern", "numerics.flux=riemann"});
-    EXPECT_LT(std::abs(r.at("hydrostatic_bottom_error")), 0.02);
-    EXPECT_LT(std::abs(r.at("hydrostatic_gradient_error")), 0.05);
-    EXPECT_LT(r.at("hydrostatic_speed_ratio"), 0.01);
-    EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
-    EXPECT_LT(r.at("max_density_deviation"), 0.01);
+    expect_tank_at_rest(run_shipped_case("hydrostatic_3d", {"numerics.scheme=modern", "numerics.flux=riemann"}));
 }
 
 TEST(Validation, DamBreak2DFrontRiemannFlux) {
