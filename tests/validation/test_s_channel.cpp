@@ -85,9 +85,9 @@ TEST(SChannel, FrontFollowsTheConvergedRunAtTheShippedSpacing) {
 // (README); with particle shifting it runs to 98 % full without the run guard stopping it.
 // The injected volume then is dp^2 per particle: 0.865 of the cavity at 135.5 ms (22 095
 // particles; the paper's scheme 1.028 at 161.0 ms; 156 ms is the cavity over the gate's flow).
-// The bar's low end, 0.8, allows for the occupancy grid counting free-surface and spray cells
-// as full, which at this Reynolds number puts the fill 9-14 % ahead of the injected volume all
-// through the run (series.csv); without the shift's part of the continuity equation the melt
+// The bar's low end, 0.8, allows for the occupancy grid counting cells at least half full as
+// full, which here puts the fill 9-14 % ahead of the injected volume all through the run
+// (series.csv; metal_volume_fraction follows the injected volume within 0.01); without the shift's part of the continuity equation the melt
 // spread at its rest density and reached 98 % with 0.833 even at alpha = 0.2 (now 0.932).
 // 3.5 min on 2 threads.
 TEST(SChannel, ModernSchemeWithShiftingFillsToTheEnd) {
@@ -103,6 +103,9 @@ TEST(SChannel, ModernSchemeWithShiftingFillsToTheEnd) {
     EXPECT_GE(r.at("fill_fraction"), 0.98);
     EXPECT_GE(volume, 0.8);
     EXPECT_LE(volume, 1.1);
+    // The metal the cells hold, smoothed, is the metal injected (0.855 against 0.865): the cells
+    // count ahead of the volume, not the volume ahead of the metal.
+    EXPECT_NEAR(r.at("metal_volume_fraction"), volume, 0.03);
     EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
 }
 
