@@ -87,8 +87,9 @@ TEST(SChannel, FrontFollowsTheConvergedRunAtTheShippedSpacing) {
 // particles; the paper's scheme 1.028 at 161.0 ms; 156 ms is the cavity over the gate's flow).
 // The bar's low end, 0.8, allows for the occupancy grid counting cells at least half full as
 // full, which here puts the fill 9-14 % ahead of the injected volume all through the run
-// (series.csv; metal_volume_fraction follows the injected volume within 0.01); without the shift's part of the continuity equation the melt
-// spread at its rest density and reached 98 % with 0.833 even at alpha = 0.2 (now 0.932).
+// (series.csv; metal_volume_fraction follows the injected volume within 0.01). Without the
+// shift's part of the continuity equation the melt spread at its rest density and reached 98 %
+// with 0.833 even at alpha = 0.2 (now 0.932).
 // 3.5 min on 2 threads.
 TEST(SChannel, ModernSchemeWithShiftingFillsToTheEnd) {
     const Case c = read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/s_channel_2d.yaml",

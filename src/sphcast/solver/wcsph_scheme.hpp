@@ -408,6 +408,8 @@ private:
         const FlowView<D>& f = fluid_;
         const ViscousStress<false> term{real(c_.viscosity)};
         const real mu = real(c_.viscosity);
+        const auto shift_from_fluid = term_if<Shifts>(ShiftInContinuity<true>{});
+        const auto shift_from_rest = term_if<Shifts>(ShiftInContinuity<false>{});
         return min_over_particles(f.targets(), [&](std::size_t i) {
             ViscousSums<Pack> s;
             const real rho = f.density[i];
@@ -416,8 +418,6 @@ private:
             for (int k = 0; k < sym_size<D>; ++k) s.eps_i.c[k] = eps.c[k];
             if constexpr (Shifts) s.shift_i = broadcast<Pack>(f.shifting_velocity[i]);
             const Vec<D> x = f.position[i];
-            const auto shift_from_fluid = term_if<Shifts>(ShiftInContinuity<true>{});
-            const auto shift_from_rest = term_if<Shifts>(ShiftInContinuity<false>{});
             gather(s, i, x, kernel_, source(nb_->fluid, fluid_, true), melt, shift_from_fluid);
             gather(s, i, x, kernel_, source(nb_->inlet, inlet_, false), term, shift_from_rest);
             if (c_.no_slip) gather(s, i, x, kernel_, source(nb_->wall, wall_, false), term, shift_from_rest);
