@@ -21,11 +21,15 @@ ap.add_argument("--case", default="cases/dam_break_3d.yaml")
 ap.add_argument("--spacing", default="0.0009")
 ap.add_argument("--steps-time", default="1.5e-3", help="simulated seconds (about 80 steps at 0.9 mm)")
 ap.add_argument("--repeats", type=int, default=2)
+ap.add_argument("--no-overlap", action="store_true",
+                help="also 2 and 4 processes with run.overlap_communication=false (each refresh awaited before its pass)")
 a = ap.parse_args()
 
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", GOMP_SPINCOUNT="2000")
 configs = [("1 process x 1 thread", 0, 1), ("1 process x 2 threads", 0, 2),
            ("2 processes x 1 thread", 2, 1), ("4 processes x 1 thread", 4, 1)]
+if a.no_overlap:
+    configs += [("2 processes, no overlap", 2, 1), ("4 processes, no overlap", 4, 1)]
 results = {name: [] for name, _, _ in configs}
 with tempfile.TemporaryDirectory() as tmp:
     for rep in range(a.repeats):
@@ -36,7 +40,8 @@ with tempfile.TemporaryDirectory() as tmp:
                 "--set", f"particles.spacing={a.spacing}", "--set", f"time.end={a.steps_time}",
                 "--set", "time.output_interval=1", "--set", "time.output_times=[]",
                 "--set", "output.vtu=false", "--set", "output.png=false",
-                "--set", "validation.type=none"]
+                "--set", "validation.type=none"] + (
+                ["--set", "run.overlap_communication=false"] if "no overlap" in name else [])
             subprocess.run(cmd, env=env, check=True)
             f = json.loads((out / "summary.json").read_text())["figures"]
             results[name].append(f)

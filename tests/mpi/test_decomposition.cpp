@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <map>
 #include <string>
@@ -218,6 +219,82 @@ TEST(Decomposition, RebalanceBoundsTheWorkImbalance) {
     const double after = d->work_imbalance(sim.particles());
     if (rank() == 0) std::printf("work imbalance before %.3f, after %.3f on %d processes\n", before, after, processes());
     EXPECT_LE(after, 0.1);
+}
+
+namespace {
+
+// The premise of the overlap of communication with compute (run.overlap_communication): an
+// owned melt particle not marked "edge" has no ghost, of the melt or the walls, within a
+// support (across periodic faces too), so a pass computes it before the ghosts' values arrive.
+// Checked by brute force at a step's exchange, after the melt has moved for `steps` steps;
+// returns the interior and edge particles of this process.
+template <int D>
+std::pair<std::size_t, std::size_t> check_interior(const Case& c, int steps) {
+    sphcast::Setup<D> setup = build_box_setup<D>(c);
+    const Domain<D> domain = setup.domain;
+    auto dist = std::make_unique<Decomposition<D>>(MPI_COMM_WORLD);
+    Decomposition<D>* d = dist.get();
+    Simulation<D> sim(solver_config_of(c), std::move(setup.particles), setup.domain, std::nullopt, {}, std::move(dist));
+    for (int k = 0; k < steps; ++k) sim.step(1e9);
+    Particles<D>& p = sim.particles();
+    const real support = sim.neighbours().fluid.support();
+    d->exchange(p, support);
+    const ParticleGroup& f = p.fluid;
+    const VectorRef<D> x = vector_field<D>(f, "position");
+    const std::uint8_t *ghost = halo_markers(f), *edge = edge_markers(f);
+    std::size_t interior = 0, near = 0, wrong = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        if (ghost[i]) continue;
+        if (edge[i]) { ++near; continue; }
+        ++interior;
+        for (const ParticleGroup* g : {&p.fluid, &p.wall}) {
+            const VectorRef<D> y = vector_field<D>(*g, "position");
+            const std::uint8_t* other = halo_markers(*g);
+            for (std::size_t j = 0; j < g->size(); ++j) {
+                if (!other[j]) continue;
+                double r2 = 0;
+                for (int a = 0; a < D; ++a) {
+                    double dx = std::abs(double(x.c[a][i]) - double(y.c[a][j]));
+                    if (domain.periodic[a]) dx = std::min(dx, domain.length(a) - dx);
+                    r2 += dx * dx;
+                }
+                wrong += r2 < double(support) * double(support);
+            }
+        }
+    }
+    EXPECT_EQ(wrong, 0u) << "ghosts within a support of particles a pass computes before they arrive";
+    d->finish_step(p, 0);
+    return {interior, near};
+}
+
+}  // namespace
+
+// The dam break's melt spread along the tank, and the periodic channel, whose ghosts reach
+// across the wrap: every process computes most of its melt while the ghosts' values travel.
+TEST(Decomposition, InteriorParticlesReadNoGhost) {
+    const Case dam = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
+    const auto [interior, edge] = check_interior<2>(dam, 300);
+    const Case channel = read_case_text(R"(
+dimension: 2
+particles: {spacing: 0.0005}
+fluid: {max_velocity: 2.0}
+time: {end: 0.1, output_interval: 0.01}
+domain: {periodic: [x], min: [0, 0], max: [0.04, 0.01]}
+geometry:
+  fluid_boxes:
+    - {min: [0, 0], max: [0.04, 0.006], velocity: [1.0, 0]}
+  wall_boxes:
+    - {min: [0, 0], max: [0.04, 0.01], open: ["+y"]}
+)", "periodic_channel.yaml");
+    const auto [channel_interior, channel_edge] = check_interior<2>(channel, 50);
+    if (rank() == 0)
+        std::printf("process 0: %zu interior and %zu edge particles (dam break), %zu and %zu (periodic channel)\n", interior,
+                    edge, channel_interior, channel_edge);
+    if (processes() == 1) return;  // no ghost to check against (a serial run has no decomposition)
+    EXPECT_GT(edge, 0u);
+    EXPECT_GT(interior, edge);
+    EXPECT_GT(channel_edge, 0u);
+    EXPECT_GT(channel_interior, 0u);
 }
 
 int main(int argc, char** argv) {

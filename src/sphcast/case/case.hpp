@@ -193,6 +193,7 @@ struct Case {
     std::vector<ProbeSpec> probes;
     int threads = 0;  // 0: OpenMP default
     double rebalance_imbalance = 0.1;  // on several processes: repartition above (1 + this) x the mean work
+    bool overlap_communication = true;  // on several processes: passes compute their interior while ghost values travel
 
     ValidationSpec validation;
     ThermalSpec thermal;

@@ -317,6 +317,10 @@ std::vector<CaseKey> make_table() {
          .doc = "Under mpirun: the processes are repartitioned (Zoltan RCB) when the busiest one spends more "
                 "than (1 + this) times the mean time outside MPI (looked at every 20 steps).",
          .field = SPHCAST_FIELD(c.rebalance_imbalance)},
+        {.path = "run.overlap_communication", .type = boolean, .default_yaml = "true",
+         .doc = "Under mpirun: the ghost values a pass reads travel while it computes the particles more than a "
+                "support inside the process's part; false waits for them before the pass (the results are the same).",
+         .field = SPHCAST_FIELD(c.overlap_communication)},
 
         {.path = "thermal.enabled", .type = boolean, .default_yaml = "false",
          .doc = "Heat transfer and solidification: the melt carries its enthalpy and conducts (Cleary & Monaghan "

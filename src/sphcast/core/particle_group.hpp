@@ -265,6 +265,12 @@ inline const std::uint8_t* halo_markers(const ParticleGroup& g) {
     return g.has("halo") ? integer_field<std::uint8_t>(g, "halo") : nullptr;
 }
 
+// The owned particles' markers of a distributed run (field "edge", 1 within a support of
+// another process's part: they read ghosts), or null where the group has none.
+inline const std::uint8_t* edge_markers(const ParticleGroup& g) {
+    return g.has("edge") ? integer_field<std::uint8_t>(g, "edge") : nullptr;
+}
+
 // The particles of g that are its own, not ghost copies.
 inline std::size_t owned_count(const ParticleGroup& g) {
     const std::uint8_t* halo = halo_markers(g);

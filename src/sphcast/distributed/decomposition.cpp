@@ -195,6 +195,8 @@ void Decomposition<D>::declare_fields(Particles<D>& p) const {
     // A marker: it travels with the sort and is neither saved nor written (a checkpoint of a
     // distributed run is a serial one).
     for (ParticleGroup* g : {&p.fluid, &p.wall}) g->declare({"halo", FieldType::u8, 1, FieldRole::marker, false, ""});
+    // The melt's passes compute the owned particles that read no ghost while refreshes travel.
+    p.fluid.declare({"edge", FieldType::u8, 1, FieldRole::marker, false, ""});
 }
 
 template <int D>
@@ -373,6 +375,7 @@ void Decomposition<D>::build_halo(ParticleGroup& g, GroupHalo& h, real support) 
     h.clear();
     const VectorRef<D> x = vector_field<D>(g, "position");
     const std::uint8_t* halo = halo_flags(g);
+    std::uint8_t* edge = g.has("edge") ? integer_field<std::uint8_t>(g, "edge") : nullptr;
     const double reach = double(support) * 1.0001;  // a margin: rounding never loses a ghost
     std::vector<int> procs(static_cast<std::size_t>(size_)), to;
     for (std::size_t i = 0; i < g.size(); ++i) {
@@ -390,7 +393,9 @@ void Decomposition<D>::build_halo(ParticleGroup& g, GroupHalo& h, real support) 
             if (hi[a] >= domain_.max[a]) image[std::size_t(a)][1] = -domain_.length(a);
             inside = inside && image[std::size_t(a)][0] == 0 && image[std::size_t(a)][1] == 0;
         }
-        if (inside) continue;  // no other process's box within a support
+        // No other process's box within a support: no ghost is either (it lies in its owner's box).
+        if (edge) edge[i] = !inside;
+        if (inside) continue;
         to.clear();
         // The particle's box and those of its images: each axis unshifted or by an image's shift.
         for (int combination = 0; combination < (D == 2 ? 9 : 27); ++combination) {
@@ -556,42 +561,75 @@ void Decomposition<D>::finish_step(Particles<D>& p, std::size_t spawned) {
 
 template <int D>
 void Decomposition<D>::refresh(ParticleGroup& g, const FieldNames& fields) const {
-    if (g.name() == "inlet") {
+    if (g.name() == "inlet") {  // leaves the refreshes in flight in flight
+        refresh_inlet(g, fields);
+        return;
+    }
+    start_refresh(g, fields);
+    arrive();
+}
+
+template <int D>
+void Decomposition<D>::post_refresh(ParticleGroup& g, const FieldNames& fields) const {
+    start_refresh(g, fields);
+    if (!options_.overlap) arrive();
+}
+
+template <int D>
+void Decomposition<D>::start_refresh(ParticleGroup& g, const FieldNames& fields) const {
+    if (g.name() == "inlet") {  // a collective over every process: at once
         refresh_inlet(g, fields);
         return;
     }
     const GroupHalo* h = halo_of(g);
     if (!h) return;
-    const std::vector<Column*> cols = named_columns(g, fields);
-    const std::size_t rec = record_bytes(cols);
-    if (rec == 0) return;
-    std::vector<Bytes>& out = send_bytes_;
-    std::vector<Bytes>& in = recv_bytes_;
-    std::vector<MPI_Request> requests;
+    std::vector<Column*> cols = named_columns(g, fields);
+    if (record_bytes(cols) == 0) return;
+    if (in_flight_ == posted_.size()) posted_.emplace_back();
+    Posted& r = posted_[in_flight_++];
+    r.cols = std::move(cols);
+    r.halo = h;
+    r.out.resize(std::size_t(size_));
+    r.in.resize(std::size_t(size_));
+    r.requests.clear();
+    const std::size_t rec = record_bytes(r.cols);
     Timed t{comm_seconds_};
+    // Refreshes match in the order they are posted: every process posts them alike.
     for (int q = 0; q < size_; ++q) {
-        const auto& r = h->recv[std::size_t(q)];
-        if (r.empty()) continue;
-        in[std::size_t(q)].clear();
-        in[std::size_t(q)].grow(r.size() * rec);
-        requests.emplace_back();
-        MPI_Irecv(in[std::size_t(q)].data(), mpi_count(in[std::size_t(q)].size()), MPI_BYTE, q, 12, comm_, &requests.back());
+        const auto& from = h->recv[std::size_t(q)];
+        if (from.empty()) continue;
+        Bytes& in = r.in[std::size_t(q)];
+        in.clear();
+        in.grow(from.size() * rec);
+        r.requests.emplace_back();
+        MPI_Irecv(in.data(), mpi_count(in.size()), MPI_BYTE, q, 12, comm_, &r.requests.back());
     }
     for (int q = 0; q < size_; ++q) {
-        const auto& s = h->send[std::size_t(q)];
-        if (s.empty()) continue;
-        out[std::size_t(q)].clear();
-        pack(cols, s, out[std::size_t(q)]);
-        requests.emplace_back();
-        MPI_Isend(out[std::size_t(q)].data(), mpi_count(out[std::size_t(q)].size()), MPI_BYTE, q, 12, comm_, &requests.back());
+        const auto& to = h->send[std::size_t(q)];
+        if (to.empty()) continue;
+        Bytes& out = r.out[std::size_t(q)];
+        out.clear();
+        pack(r.cols, to, out);
+        r.requests.emplace_back();
+        MPI_Isend(out.data(), mpi_count(out.size()), MPI_BYTE, q, 12, comm_, &r.requests.back());
         ++messages_;
-        bytes_sent_ += out[std::size_t(q)].size();
+        bytes_sent_ += out.size();
     }
-    MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-    for (int q = 0; q < size_; ++q) {
-        const auto& r = h->recv[std::size_t(q)];
-        if (!r.empty()) unpack(cols, r.size(), [&r](std::size_t n) { return std::size_t(r[n]); }, in[std::size_t(q)].data());
+}
+
+template <int D>
+void Decomposition<D>::arrive() const {
+    Timed t{comm_seconds_};
+    for (std::size_t k = 0; k < in_flight_; ++k) {
+        Posted& r = posted_[k];
+        MPI_Waitall(int(r.requests.size()), r.requests.data(), MPI_STATUSES_IGNORE);
+        for (int q = 0; q < size_; ++q) {
+            const auto& from = r.halo->recv[std::size_t(q)];
+            if (!from.empty())
+                unpack(r.cols, from.size(), [&from](std::size_t n) { return std::size_t(from[n]); }, r.in[std::size_t(q)].data());
+        }
     }
+    in_flight_ = 0;
 }
 
 template <int D>

@@ -48,6 +48,9 @@ struct DecompositionOptions {
     // counts alone, melt 1 and walls wall_weight.
     bool measured_cost = true;
     double wall_weight = 0.05;  // a wall particle's work against a melt particle's: most walls lie far from the melt and skip every pass
+    // Ghost refreshes posted before a pass and awaited after its interior particles (false:
+    // each refresh completes before the pass starts).
+    bool overlap = true;
 };
 
 // Load balance and communication of a run, for summary.json: minimum and maximum over the
@@ -76,6 +79,9 @@ public:
     void sorted(const ParticleGroup& g, const std::vector<std::uint32_t>& order) override;
     void finish_step(Particles<D>& p, std::size_t spawned) override;
     void refresh(ParticleGroup& g, const FieldNames& fields) const override;
+    void post_refresh(ParticleGroup& g, const FieldNames& fields) const override;
+    void arrive() const override;
+    bool in_flight() const override { return in_flight_ > 0; }
     void from_owners(int dim, const std::vector<double>& points, std::vector<double>& values) const override;
     std::size_t owned(const Particles<D>& p) const override;
     double min(double v) const override { return reduce(v, MPI_MIN); }
@@ -120,6 +126,7 @@ private:
     std::vector<std::pair<std::size_t, std::size_t>> send_particles(ParticleGroup& g,
                                                                      const std::vector<std::vector<std::uint32_t>>& to);
     void refresh_inlet(ParticleGroup& g, const FieldNames& fields) const;
+    void start_refresh(ParticleGroup& g, const FieldNames& fields) const;
     GroupHalo* halo_of(const ParticleGroup& g);
     const GroupHalo* halo_of(const ParticleGroup& g) const;
     double reduce(double v, MPI_Op op) const;
@@ -143,6 +150,16 @@ private:
     mutable std::size_t messages_ = 0, bytes_sent_ = 0, collectives_ = 0;  // point-to-point sends, their bytes, allreduces
     mutable std::size_t gathers_ = 0;  // of every particle on process 0 (snapshots, the summary, checkpoints, validation probes)
     mutable std::vector<Bytes> send_bytes_, recv_bytes_;  // per process, reused every step
+    // A refresh on its way: its columns, the ghosts it fills and its own buffers (several
+    // can be in flight; kept from step to step, as the buffers above).
+    struct Posted {
+        std::vector<Column*> cols;
+        const GroupHalo* halo = nullptr;
+        std::vector<Bytes> out, in;  // per process
+        std::vector<MPI_Request> requests;
+    };
+    mutable std::vector<Posted> posted_;
+    mutable std::size_t in_flight_ = 0;  // posted_[0, in_flight_) await arrive()
     std::vector<char> flags_;                             // per particle, reused every step
 };
 

@@ -47,6 +47,13 @@ public:
     // The ghost copies in group g take their owners' current values of these fields; a pass
     // calls it after writing a field that a later pass reads of its neighbours.
     virtual void refresh(ParticleGroup& g, const FieldNames& fields) const = 0;
+    // The same in two halves, so that a pass computes its particles that read no ghost while
+    // the values travel (exec/parallel_for.hpp's Targets): post_refresh sends this process's
+    // values and posts the receives; arrive() waits for every refresh posted and writes the
+    // ghosts' values. A decomposition told not to overlap refreshes in post_refresh.
+    virtual void post_refresh(ParticleGroup& g, const FieldNames& fields) const = 0;
+    virtual void arrive() const = 0;
+    virtual bool in_flight() const = 0;
     // Collective: values[k] becomes what the process owning point k (dim coordinates each in
     // points) computed there; a model sampling points (pressure probes) is right only there,
     // where every particle within a support is present.

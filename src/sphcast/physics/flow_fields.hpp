@@ -76,6 +76,7 @@ template <int D>
 struct FlowView {
     std::size_t size = 0;
     const std::uint8_t* halo = nullptr;  // ghost copies of other processes' particles (a distributed run)
+    const std::uint8_t* edge = nullptr;  // owned particles that read ghosts (a distributed run)
     VectorRef<D> position, velocity;
     ScalarRef density, pressure, mass;
     TensorRef<D> strain_rate;
@@ -145,6 +146,7 @@ FlowView<D> flow_view(ParticleGroup& g) {
     sca("control_row", v.control_row);
     sca("viscosity", v.viscosity);
     v.halo = halo_markers(g);
+    v.edge = edge_markers(g);
     return v;
 }
 

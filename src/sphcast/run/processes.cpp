@@ -50,6 +50,7 @@ std::unique_ptr<Distribution<D>> make_distribution(const Case& c) {
     if (process_count() < 2) return nullptr;
     DecompositionOptions o;
     o.imbalance = c.rebalance_imbalance;
+    o.overlap = c.overlap_communication;
     return std::make_unique<Decomposition<D>>(MPI_COMM_WORLD, o);
 }
 #else

@@ -176,27 +176,32 @@ public:
             mls_density_filter(p);                                                        // Eqs. 16-20
             refresh_halo(halo, p.fluid, {"density"});
         }
+        // A posted refresh travels while the next pass over the melt computes the particles that
+        // read no ghost (exec/parallel_for.hpp); that pass then awaits it.
         StepLimits limits;
         limits.density_deviation = tait_pressures();                                      // Eq. 8
+        if (c_.wall_pressure) wall_pressures();
+        if (c_.no_slip) no_slip_velocities(p);  // its own refreshes would complete the one below early
         if (c_.wall_pressure) {
-            wall_pressures();
-            refresh_halo(halo, p.wall, {"pressure", "density"});
+            post_refresh(p.wall, {"pressure", "density"});
             refresh_halo(halo, p.inlet, {"pressure", "density"});
         }
-        if (c_.no_slip) no_slip_velocities(p);
         std::tie(limits.courant, limits.force) = fluid_rates();                           // Eqs. 5-7, 9, 21, 14
-        refresh_halo(halo, p.fluid, read_after_fluid_pass_);
         if (c_.shifting.enabled) {
+            refresh_halo(halo, p.fluid, read_after_fluid_pass_);  // the surface pass reads every neighbour's
             shifting_near_free_surface();
-            refresh_halo(halo, p.fluid, {"shifting_velocity"});
+            post_refresh(p.fluid, {"shifting_velocity"});
             if (!viscous()) shift_in_continuity();  // else in the viscous pass, over the same neighbours
+        } else {
+            post_refresh(p.fluid, read_after_fluid_pass_);
         }
         if (viscous()) {
-            boundary_strain_rates();
-            if (c_.no_slip) refresh_halo(halo, p.wall, {"strain_rate"});
+            boundary_strain_rates();  // reads the melt's velocities only
+            if (c_.no_slip) post_refresh(p.wall, {"strain_rate"});
             refresh_halo(halo, p.inlet, {"strain_rate"});
             limits.force = viscous_rates();                                               // Eqs. 6, 14
         }
+        if (halo) halo->arrive();  // nothing is left in flight for the models' passes
         return limits;
     }
 
@@ -205,6 +210,19 @@ private:
 
     Source<D, CellGrid<D>, FlowView<D>> source(const CellGrid<D>& grid, const FlowView<D>& v, bool self) const {
         return {grid, v.position, v, self};
+    }
+
+    void post_refresh(ParticleGroup& g, const FieldNames& fields) const {
+        if (nb_->halo) nb_->halo->post_refresh(g, fields);
+    }
+    // The melt a pass computes; while refreshes are in flight, its interior first.
+    Targets melt_targets() const {
+        Targets t = fluid_.targets();
+        if (const Halo* halo = nb_->halo; halo && halo->in_flight()) {
+            t.edge = fluid_.edge;
+            t.arrive = [halo] { halo->arrive(); };
+        }
+        return t;
     }
 
     bool near_fluid(const std::vector<char>& cells, const CellGrid<D>& grid, const FlowView<D>& v, std::size_t i) const {
@@ -288,7 +306,7 @@ private:
             gather(s, i, w.position[i], kernel_, source(nb_->wall, wall_, true), NoSlipFromWalls{});
             finish(s, i);
         });
-        refresh_halo(nb_->halo, p.wall, {"velocity"});
+        post_refresh(p.wall, {"velocity"});  // read by the melt's pass
     }
 
     // Pass 1 over the melt; returns the smallest Courant and force limits of Eq. 14 (the force
@@ -300,7 +318,7 @@ private:
         // at rest went unstable within 15 ms.
         const bool riemann = c_.flux == FluxChoice::riemann, av = c_.artificial_viscosity && !riemann;
         const double alpha = riemann ? 1.0 : (av ? c_.av_alpha : 0), beta = av ? c_.av_beta : 0;
-        return min_pair_over_particles(f.targets(), [&](std::size_t i) {
+        return min_pair_over_particles(melt_targets(), [&](std::size_t i) {
             FluidSums<Pack> s;
             const real rho = f.density[i];
             s.v_i = broadcast<Pack>(f.velocity[i]);
@@ -362,7 +380,7 @@ private:
 
     void shift_in_continuity() {
         const FlowView<D>& f = fluid_;
-        for_each_particle_balanced(f.targets(), [&](std::size_t i) {
+        for_each_particle_balanced(melt_targets(), [&](std::size_t i) {
             ShiftSums<Pack> s;
             s.shift_i = broadcast<Pack>(f.shifting_velocity[i]);
             const Vec<D> x = f.position[i];
@@ -410,7 +428,7 @@ private:
         const real mu = real(c_.viscosity);
         const auto shift_from_fluid = term_if<Shifts>(ShiftInContinuity<true>{});
         const auto shift_from_rest = term_if<Shifts>(ShiftInContinuity<false>{});
-        return min_over_particles(f.targets(), [&](std::size_t i) {
+        return min_over_particles(melt_targets(), [&](std::size_t i) {
             ViscousSums<Pack> s;
             const real rho = f.density[i];
             s.mu_over_rho2_i = (f.viscosity.v ? f.viscosity[i] : mu) / (rho * rho);
