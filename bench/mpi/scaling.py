@@ -34,7 +34,7 @@ results = {name: [] for name, _, _ in configs}
 with tempfile.TemporaryDirectory() as tmp:
     for rep in range(a.repeats):
         for name, np, threads in configs:
-            out = pathlib.Path(tmp) / f"r{rep}_{np}_{threads}"
+            out = pathlib.Path(tmp) / f"r{rep}_{name.replace(' ', '_').replace(',', '')}"
             cmd = ([ "mpirun", "--oversubscribe", "-np", str(np)] if np else []) + [
                 a.sphcast, "run", a.case, "--out", str(out), "--threads", str(threads), "--quiet",
                 "--set", f"particles.spacing={a.spacing}", "--set", f"time.end={a.steps_time}",

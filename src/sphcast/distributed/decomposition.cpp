@@ -57,8 +57,13 @@ void zoltan_check(int rc, const char* what) {
 // Adds the wall-clock time of a scope (the MPI calls) to a counter.
 struct Timed {
     double& total;
+    double* part = nullptr;  // and to one kind's counter
     double start = MPI_Wtime();
-    ~Timed() { total += MPI_Wtime() - start; }
+    ~Timed() {
+        const double t = MPI_Wtime() - start;
+        total += t;
+        if (part) *part += t;
+    }
 };
 
 // The columns a particle carries when it moves (its kept fields and markers), or those of
@@ -210,7 +215,7 @@ int Decomposition<D>::owner(const Vec<D>& x) const {
 
 template <int D>
 double Decomposition<D>::reduce(double v, MPI_Op op) const {
-    Timed t{comm_seconds_};
+    Timed t{comm_seconds_, &reduction_seconds_};
     double out = v;
     MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, op, comm_);
     ++collectives_;
@@ -219,14 +224,14 @@ double Decomposition<D>::reduce(double v, MPI_Op op) const {
 
 template <int D>
 void Decomposition<D>::min_in_place(std::span<double> v) const {
-    Timed t{comm_seconds_};
+    Timed t{comm_seconds_, &reduction_seconds_};
     MPI_Allreduce(MPI_IN_PLACE, v.data(), mpi_count(v.size()), MPI_DOUBLE, MPI_MIN, comm_);
     ++collectives_;
 }
 
 template <int D>
 void Decomposition<D>::sum_in_place(std::vector<std::int64_t>& v) const {
-    Timed t{comm_seconds_};
+    Timed t{comm_seconds_, &reduction_seconds_};
     MPI_Allreduce(MPI_IN_PLACE, v.data(), mpi_count(v.size()), MPI_INT64_T, MPI_SUM, comm_);
     ++collectives_;
 }
@@ -514,7 +519,7 @@ CellLattice<D> Decomposition<D>::lattice(const ParticleGroup& g) const {
     }
     unsigned long long n = owned_count(g), total = 0;
     {
-        Timed t{comm_seconds_};
+        Timed t{comm_seconds_, &reduction_seconds_};
         MPI_Allreduce(MPI_IN_PLACE, least, 2 * D, MPI_FLOAT, MPI_MIN, comm_);
         MPI_Allreduce(&n, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
         collectives_ += 2;
@@ -593,7 +598,7 @@ void Decomposition<D>::start_refresh(ParticleGroup& g, const FieldNames& fields)
     r.in.resize(std::size_t(size_));
     r.requests.clear();
     const std::size_t rec = record_bytes(r.cols);
-    Timed t{comm_seconds_};
+    Timed t{comm_seconds_, &refresh_seconds_};
     // Refreshes match in the order they are posted: every process posts them alike.
     for (int q = 0; q < size_; ++q) {
         const auto& from = h->recv[std::size_t(q)];
@@ -618,8 +623,17 @@ void Decomposition<D>::start_refresh(ParticleGroup& g, const FieldNames& fields)
 }
 
 template <int D>
+void Decomposition<D>::progress() const {
+    Timed t{comm_seconds_, &refresh_seconds_};
+    for (std::size_t k = 0; k < in_flight_; ++k) {
+        int done = 0;
+        MPI_Testall(int(posted_[k].requests.size()), posted_[k].requests.data(), &done, MPI_STATUSES_IGNORE);
+    }
+}
+
+template <int D>
 void Decomposition<D>::arrive() const {
-    Timed t{comm_seconds_};
+    Timed t{comm_seconds_, &refresh_seconds_};
     for (std::size_t k = 0; k < in_flight_; ++k) {
         Posted& r = posted_[k];
         MPI_Waitall(int(r.requests.size()), r.requests.data(), MPI_STATUSES_IGNORE);
@@ -641,7 +655,7 @@ void Decomposition<D>::from_owners(int dim, const std::vector<double>& points, s
         for (int a = 0; a < std::min(dim, D); ++a) x[a] = real(points[k * std::size_t(dim) + std::size_t(a)]);
         if (owner(x) == rank_) mine[k] = values[k];
     }
-    Timed t{comm_seconds_};
+    Timed t{comm_seconds_, &reduction_seconds_};
     MPI_Allreduce(mine.data(), all.data(), int(values.size()), MPI_DOUBLE, MPI_SUM, comm_);
     ++collectives_;
     values = all;
@@ -662,7 +676,7 @@ void Decomposition<D>::refresh_inlet(ParticleGroup& g, const FieldNames& fields)
     pack(cols, mine, out);
     const int bytes = mpi_count(out.size());
     std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(std::size_t(size_) + 1, 0);
-    Timed t{comm_seconds_};
+    Timed t{comm_seconds_, &refresh_seconds_};
     MPI_Allgather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
     for (int q = 0; q < size_; ++q) offsets[std::size_t(q) + 1] = offsets[std::size_t(q)] + counts[std::size_t(q)];
     std::vector<std::byte> in(std::size_t(offsets.back()));
@@ -758,6 +772,8 @@ std::vector<std::pair<std::string, double>> Decomposition<D>::figures(const Part
             {"rebalances", double(d.rebalances)},
             {"communication_seconds", d.communication_seconds_max},
             {"communication_share", d.communication_seconds_max / std::max(1e-9, wall_seconds)},
+            {"refresh_seconds_max", max(refresh_seconds_)},
+            {"reduction_seconds_max", max(reduction_seconds_)},
             {"messages_sent_max", max(double(messages_))},
             {"bytes_sent_max", max(double(bytes_sent_))},
             {"reductions", double(collectives_)},

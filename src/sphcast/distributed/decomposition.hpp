@@ -80,6 +80,7 @@ public:
     void finish_step(Particles<D>& p, std::size_t spawned) override;
     void refresh(ParticleGroup& g, const FieldNames& fields) const override;
     void post_refresh(ParticleGroup& g, const FieldNames& fields) const override;
+    void progress() const override;
     void arrive() const override;
     bool in_flight() const override { return in_flight_ > 0; }
     void from_owners(int dim, const std::vector<double>& points, std::vector<double>& values) const override;
@@ -147,6 +148,9 @@ private:
     std::size_t fluid_ghosts_ = 0, wall_ghosts_ = 0;  // at the last halo build
     double last_imbalance_ = 0;
     mutable double comm_seconds_ = 0;
+    // Of it: the ghost refreshes between the passes (posting them, and waiting after the
+    // interior), and the reductions (the step's bounds, the sort's lattice, the run's figures).
+    mutable double refresh_seconds_ = 0, reduction_seconds_ = 0;
     mutable std::size_t messages_ = 0, bytes_sent_ = 0, collectives_ = 0;  // point-to-point sends, their bytes, allreduces
     mutable std::size_t gathers_ = 0;  // of every particle on process 0 (snapshots, the summary, checkpoints, validation probes)
     mutable std::vector<Bytes> send_bytes_, recv_bytes_;  // per process, reused every step

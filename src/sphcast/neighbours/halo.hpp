@@ -52,6 +52,7 @@ public:
     // values and posts the receives; arrive() waits for every refresh posted and writes the
     // ghosts' values. A decomposition told not to overlap refreshes in post_refresh.
     virtual void post_refresh(ParticleGroup& g, const FieldNames& fields) const = 0;
+    virtual void progress() const = 0;  // moves the posted messages on (call it now and then)
     virtual void arrive() const = 0;
     virtual bool in_flight() const = 0;
     // Collective: values[k] becomes what the process owning point k (dim coordinates each in

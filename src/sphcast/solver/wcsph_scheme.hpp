@@ -220,6 +220,7 @@ private:
         Targets t = fluid_.targets();
         if (const Halo* halo = nb_->halo; halo && halo->in_flight()) {
             t.edge = fluid_.edge;
+            t.progress = [halo] { halo->progress(); };
             t.arrive = [halo] { halo->arrive(); };
         }
         return t;
