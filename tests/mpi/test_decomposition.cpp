@@ -130,6 +130,23 @@ void expect_same(const Comparison& r, std::size_t at_least) {
 
 std::string root(const std::string& file) { return std::string(SPHCAST_SOURCE_DIR) + "/" + file; }
 
+// A channel periodic along its length, its melt running at 1 m/s, and a block of melt above it.
+Case periodic_channel() {
+    return read_case_text(R"(
+dimension: 2
+particles: {spacing: 0.0005}
+fluid: {max_velocity: 2.0}
+time: {end: 0.1, output_interval: 0.01}
+domain: {periodic: [x], min: [0, 0], max: [0.04, 0.01]}
+geometry:
+  fluid_boxes:
+    - {min: [0, 0], max: [0.04, 0.006], velocity: [1.0, 0]}
+    - {min: [0.032, 0.0065], max: [0.04, 0.008], velocity: [1.0, 0]}
+  wall_boxes:
+    - {min: [0, 0], max: [0.04, 0.01], open: ["+y"]}
+)", "periodic_channel.yaml");
+}
+
 }  // namespace
 
 // The 2D dam break (a / dp = 20) for 70 steps: past the MLS filter at steps 30 and 60 and a
@@ -186,19 +203,7 @@ TEST(Decomposition, SChannelConservesParticlesAndIsBitIdentical) {
 // in: particles cross the periodic faces (and the processes' cuts) for 400 steps, and the
 // ghosts reach across the wrap; the state is bit-identical to one process's.
 TEST(Decomposition, PeriodicChannelIsBitIdenticalToOneProcess) {
-    const Case c = read_case_text(R"(
-dimension: 2
-particles: {spacing: 0.0005}
-fluid: {max_velocity: 2.0}
-time: {end: 0.1, output_interval: 0.01}
-domain: {periodic: [x], min: [0, 0], max: [0.04, 0.01]}
-geometry:
-  fluid_boxes:
-    - {min: [0, 0], max: [0.04, 0.006], velocity: [1.0, 0]}
-    - {min: [0.032, 0.0065], max: [0.04, 0.008], velocity: [1.0, 0]}
-  wall_boxes:
-    - {min: [0, 0], max: [0.04, 0.01], open: ["+y"]}
-)", "periodic_channel.yaml");
+    const Case c = periodic_channel();
     const Comparison r = compare<2>(c, 400, SetUp::box);
     if (rank() != 0) return;
     expect_same(r, 900u);
@@ -274,18 +279,7 @@ std::pair<std::size_t, std::size_t> check_interior(const Case& c, int steps) {
 TEST(Decomposition, InteriorParticlesReadNoGhost) {
     const Case dam = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
     const auto [interior, edge] = check_interior<2>(dam, 300);
-    const Case channel = read_case_text(R"(
-dimension: 2
-particles: {spacing: 0.0005}
-fluid: {max_velocity: 2.0}
-time: {end: 0.1, output_interval: 0.01}
-domain: {periodic: [x], min: [0, 0], max: [0.04, 0.01]}
-geometry:
-  fluid_boxes:
-    - {min: [0, 0], max: [0.04, 0.006], velocity: [1.0, 0]}
-  wall_boxes:
-    - {min: [0, 0], max: [0.04, 0.01], open: ["+y"]}
-)", "periodic_channel.yaml");
+    const Case channel = periodic_channel();
     const auto [channel_interior, channel_edge] = check_interior<2>(channel, 50);
     if (rank() == 0)
         std::printf("process 0: %zu interior and %zu edge particles (dam break), %zu and %zu (periodic channel)\n", interior,
