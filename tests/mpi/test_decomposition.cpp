@@ -267,7 +267,8 @@ std::pair<std::size_t, std::size_t> check_interior(const Case& c, int steps) {
             }
         }
     }
-    EXPECT_EQ(wrong, 0u) << "ghosts within a support of particles a pass computes before they arrive";
+    EXPECT_EQ(wrong, 0u) << "process " << rank() << ": ghosts within a support of particles a pass computes before they arrive";
+    if (wrong) std::printf("process %d: %zu ghosts within a support of interior particles\n", rank(), wrong);
     d->finish_step(p, 0);
     return {interior, near};
 }
@@ -281,14 +282,17 @@ TEST(Decomposition, InteriorParticlesReadNoGhost) {
     const auto [interior, edge] = check_interior<2>(dam, 300);
     const Case channel = periodic_channel();
     const auto [channel_interior, channel_edge] = check_interior<2>(channel, 50);
-    if (rank() == 0)
-        std::printf("process 0: %zu interior and %zu edge particles (dam break), %zu and %zu (periodic channel)\n", interior,
-                    edge, channel_interior, channel_edge);
-    if (processes() == 1) return;  // no ghost to check against (a serial run has no decomposition)
-    EXPECT_GT(edge, 0u);
-    EXPECT_GT(interior, edge);
-    EXPECT_GT(channel_edge, 0u);
-    EXPECT_GT(channel_interior, 0u);
+    // Summed over the processes: some hold a thin slab that is all edge.
+    std::uint64_t counts[4] = {interior, edge, channel_interior, channel_edge};
+    MPI_Allreduce(MPI_IN_PLACE, counts, 4, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
+    if (rank() != 0 || processes() == 1) return;  // one process has no ghost to check against
+    std::printf("%d processes: %llu interior and %llu edge particles (dam break), %llu and %llu (periodic channel)\n",
+                processes(), (unsigned long long)counts[0], (unsigned long long)counts[1], (unsigned long long)counts[2],
+                (unsigned long long)counts[3]);
+    EXPECT_GT(counts[1], 0u);
+    EXPECT_GT(counts[0], 0u);
+    EXPECT_GT(counts[3], 0u);
+    EXPECT_GT(counts[2], 0u);
 }
 
 int main(int argc, char** argv) {

@@ -566,7 +566,7 @@ void Decomposition<D>::finish_step(Particles<D>& p, std::size_t spawned) {
 
 template <int D>
 void Decomposition<D>::refresh(ParticleGroup& g, const FieldNames& fields) const {
-    if (g.name() == "inlet") {  // leaves the refreshes in flight in flight
+    if (g.name() == "inlet") {  // a collective, which leaves the refreshes in flight as they are
         refresh_inlet(g, fields);
         return;
     }
