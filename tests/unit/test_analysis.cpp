@@ -9,6 +9,7 @@
 
 #include "sphcast/analysis/dam_break.hpp"
 #include "sphcast/analysis/hydrostatic.hpp"
+#include "sphcast/analysis/neighbour_spacing.hpp"
 #include "sphcast/analysis/poiseuille.hpp"
 #include "sphcast/core/error.hpp"
 #include "sphcast/physics/flow_fields.hpp"
@@ -295,6 +296,41 @@ TEST(FieldStats, ThreeDimensionsAndBadDensity) {
     EXPECT_DOUBLE_EQ(s.potential_energy, 120);
     EXPECT_DOUBLE_EQ(s.max_density_deviation, 0);
     EXPECT_THROW(field_stats<3>(p.fluid, 0, Vec<3, double>{}), InputError);
+}
+
+// A 10 x 10 lattice at dp = 0.01 m: every particle's nearest neighbour one dp away. Shift every
+// other column by 0.6 dp towards its left neighbour (columns paired 0.4 dp apart, 1.6 dp to the
+// next pair): all nearest distances 0.4 dp, all paired. One lone particle 5 dp from the rest is
+// left out; a set without neighbours has none counted.
+TEST(NeighbourSpacing, LatticeOneSpacingPairedColumnsLessThanHalf) {
+    const double dp = 0.01;
+    Particles<2> lattice = empty_particles<2>(), paired = empty_particles<2>();
+    for (int i = 0; i < 10; ++i)
+        for (int j = 0; j < 10; ++j) {
+            add_fluid_particle<2>(lattice, {{real(i * dp), real(j * dp)}}, {}, 1, 1000);
+            add_fluid_particle<2>(paired, {{real((i - 0.6 * (i % 2)) * dp), real(j * dp)}}, {}, 1, 1000);
+        }
+    add_fluid_particle<2>(lattice, {{real(0.14), real(0.05)}}, {}, 1, 1000);
+    const NeighbourSpacing l = neighbour_spacing<2>(lattice.fluid, dp);
+    EXPECT_EQ(l.counted, 100u);
+    EXPECT_NEAR(l.mean, 1.0, 1e-5);
+    EXPECT_NEAR(l.min, 1.0, 1e-5);
+    EXPECT_EQ(l.paired_share, 0.0);
+    const NeighbourSpacing p = neighbour_spacing<2>(paired.fluid, dp);
+    EXPECT_EQ(p.counted, 100u);
+    EXPECT_NEAR(p.mean, 0.4, 1e-5);
+    EXPECT_EQ(p.paired_share, 1.0);
+
+    Particles<3> apart = empty_particles<3>();
+    add_fluid_particle<3>(apart, {{0, 0, 0}}, {}, 1, 1000);
+    add_fluid_particle<3>(apart, {{0, 0, real(3 * dp)}}, {}, 1, 1000);
+    EXPECT_EQ(neighbour_spacing<3>(apart.fluid, dp).counted, 0u);
+    add_fluid_particle<3>(apart, {{real(0.3 * dp), real(0.3 * dp), real(3 * dp)}}, {}, 1, 1000);
+    const NeighbourSpacing a = neighbour_spacing<3>(apart.fluid, dp);
+    EXPECT_EQ(a.counted, 2u);
+    EXPECT_NEAR(a.min, std::sqrt(0.18), 1e-5);
+    EXPECT_EQ(a.paired_share, 1.0);
+    EXPECT_THROW(neighbour_spacing<3>(apart.fluid, 0), InputError);
 }
 
 }  // namespace

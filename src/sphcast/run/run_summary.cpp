@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include "sphcast/analysis/hydrostatic.hpp"
+#include "sphcast/analysis/neighbour_spacing.hpp"
 #include "sphcast/output/json.hpp"
 #include "sphcast/output/memory.hpp"
 
@@ -49,6 +50,10 @@ Figures run_figures(const Case& c, const Simulation<D>& sim, const RunClock& clo
     f["peak_memory_bytes"] = double(peak_resident_bytes());
     f["max_density_deviation"] = sim.max_density_deviation();
     f["particles_outside_walls"] = double(particles_outside_walls(c, p));
+    const NeighbourSpacing spacing = neighbour_spacing<D>(p.fluid, c.spacing);
+    f["neighbour_spacing_mean"] = spacing.mean;
+    f["neighbour_spacing_min"] = spacing.min;
+    f["paired_share"] = spacing.paired_share;
     f["threads"] = omp_get_max_threads();
     if (sim.inlet()) add_inlet_figures(c, sim, f);
     if (fill) fill->add_figures(f);

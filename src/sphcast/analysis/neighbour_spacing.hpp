@@ -1,0 +1,26 @@
+#pragma once
+// How far apart the melt's particles stand: each one's distance to its nearest neighbour, in
+// units of the initial spacing dp. On a lattice it is 1 (a little less under compression).
+// Particles that pair up halve it while their density still reads right: the pairing
+// instability of the cubic spline (Dehnen & Aly 2012, MNRAS 425; Price 2012, J. Comput. Phys.
+// 231), which a scheme with little dissipation no longer damps, and the clumping of a melt
+// under tension. A paired set has half the resolution its particle count suggests.
+#include <cstddef>
+
+#include "sphcast/core/particle_group.hpp"
+
+namespace sphcast {
+
+struct NeighbourSpacing {
+    double mean = 0;          // over the particles with a neighbour within 2 dp [dp]
+    double min = 0;           // [dp]; 0 where no particle has a neighbour within 2 dp
+    double paired_share = 0;  // of those particles, the share with a neighbour closer than dp / 2
+    std::size_t counted = 0;  // particles with a neighbour within 2 dp (drops and sprays beyond are left out)
+};
+
+// Over the group's particles; the figures do not depend on their order. Throws InputError if
+// dp <= 0.
+template <int D>
+NeighbourSpacing neighbour_spacing(const ParticleGroup& fluid, double dp);
+
+}  // namespace sphcast
