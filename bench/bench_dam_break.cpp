@@ -4,9 +4,9 @@
 //   dam_break_2d, dam_break_3d: the cases in cases/ at several resolutions, at the default
 //     smoothing length and at h = 1.73 dp (about 170 neighbours in 3D);
 //   peer_case: DualSPHysics' own dam break (bench/peer/ds_dambreak_3d.yaml, 170 k particles),
-//     with the paper's scheme and with numerics.scheme: modern, and with heat transfer on
-//     (thermal=conducting: the die's walls conduct; thermal=held: h_c to a die held at its
-//     temperature) against off, at h = 1.3 dp;
+//     with the paper's scheme and with numerics.scheme: modern (each at its own smoothing
+//     length), and with heat transfer on (thermal=conducting: the die's walls conduct;
+//     thermal=held: h_c to a die held at its temperature) against off, at h = 1.3 dp;
 //   periodic_box: a fully periodic box of melt from 10 k to 10 M particles, all of them fluid,
 //     so the cost per particle-step shows whether a step is O(N).
 #include <benchmark/benchmark.h>
@@ -101,17 +101,18 @@ void register_all() {
                                                                             "particles.smoothing_ratio=" + std::to_string(ratio)}), threads);
                 })->Unit(benchmark::kMillisecond)->Iterations(n >= 80 ? 3 : (n >= 40 ? 5 : 10));
             }
-            // The paper's scheme, the modern preset (numerics.scheme) and the modern preset with
-            // particle shifting, one step's cost each.
-            for (const std::string scheme : {"paper", "modern", "modern_shifting"}) {
-                const std::string peer = "peer_case/scheme=" + scheme + "/h_over_dp=" + ratio_text(ratio) + "/threads=" + std::to_string(threads);
-                std::vector<std::string> sets{"particles.smoothing_ratio=" + std::to_string(ratio),
-                                              "numerics.scheme=" + scheme.substr(0, scheme.find('_'))};
-                if (scheme == "modern_shifting") sets.push_back("numerics.shifting.enabled=true");
-                benchmark::RegisterBenchmark(peer.c_str(), [=](benchmark::State& st) {
-                    run_steps<3>(st, case_file("bench/peer/ds_dambreak_3d.yaml", sets), threads);
-                })->Unit(benchmark::kMillisecond)->Iterations(10);
-            }
+        }
+        // The paper's scheme, the modern preset (numerics.scheme) and the modern preset with
+        // particle shifting, each at its own smoothing length (1.3 dp; Wendland C2 at 2 dp), and
+        // the modern terms on the paper's cubic spline at 1.3 dp: one step's cost each.
+        for (const std::string scheme : {"paper", "modern", "modern_shifting", "modern_cubic"}) {
+            const std::string peer = "peer_case/scheme=" + scheme + "/threads=" + std::to_string(threads);
+            std::vector<std::string> sets{"numerics.scheme=" + scheme.substr(0, scheme.find('_'))};
+            if (scheme == "modern_shifting") sets.push_back("numerics.shifting.enabled=true");
+            if (scheme == "modern_cubic") sets.insert(sets.end(), {"numerics.kernel=cubic_spline", "particles.smoothing_ratio=1.3"});
+            benchmark::RegisterBenchmark(peer.c_str(), [=](benchmark::State& st) {
+                run_steps<3>(st, case_file("bench/peer/ds_dambreak_3d.yaml", sets), threads);
+            })->Unit(benchmark::kMillisecond)->Iterations(10);
         }
         // The cost of heat transfer: the same case and scheme without it, with a conducting die
         // and with a die held behind an interface coefficient.

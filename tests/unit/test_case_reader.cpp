@@ -137,7 +137,10 @@ TEST(CaseReader, ModernSchemePresetsItsDefaultsAndTheCaseOverridesThem) {
     EXPECT_EQ(modern.density_diffusion_delta, 0.1);
     EXPECT_EQ(modern.av_alpha, 0.02);
     EXPECT_FALSE(modern.mls);
-    EXPECT_EQ(modern.kernel, paper.kernel);
+    EXPECT_EQ(paper.kernel, "cubic_spline");
+    EXPECT_EQ(paper.smoothing_ratio, 1.3);
+    EXPECT_EQ(modern.kernel, "wendland_c2");
+    EXPECT_EQ(modern.smoothing_ratio, 2.0);
     const Case given = read_case_text(minimal + "numerics: {artificial_viscosity: {alpha: 0.2}, scheme: modern}\n", "min.yaml");
     EXPECT_EQ(given.av_alpha, 0.2);
     EXPECT_EQ(given.density_diffusion, "fourtakas");

@@ -66,8 +66,8 @@ TEST(PressureProbes, HydrostaticTankReadsRhoGDepth) {
 // the front reaches the wall, and the wall probe's pressure peak must come within 5 % of it.
 void expect_impact_when_the_front_arrives(const std::string& scheme) {
     const double a = 0.05715, L = 6 * a;
-    const Case c = read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/dam_break_2d.yaml");
-    const double dp = c.spacing, reach = 2 * c.h();
+    const Case c = read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/dam_break_2d.yaml", {"numerics.scheme=" + scheme});
+    const double dp = c.spacing, reach = 2 * c.h();  // the probes' reach: a kernel support
     std::vector<Vec<2>> points;
     const std::vector<double> floor_x = {3.0 * a, 3.5 * a, 4.0 * a, 4.5 * a, 5.0 * a};
     for (double x : floor_x) points.push_back({real(x), real(dp)});

@@ -4,7 +4,9 @@
 // Particles that pair up halve it while their density still reads right: the pairing
 // instability of the cubic spline (Dehnen & Aly 2012, MNRAS 425; Price 2012, J. Comput. Phys.
 // 231), which a scheme with little dissipation no longer damps, and the clumping of a melt
-// under tension. A paired set has half the resolution its particle count suggests.
+// under tension. A paired set has half the resolution its particle count suggests. Disorder
+// lowers the figures too (a splashing melt's nearest distances spread over 0.4-0.9 dp), so the
+// figures tell pairing only beside a flow that keeps its order, such as a tank at rest.
 #include <cstddef>
 
 #include "sphcast/core/particle_group.hpp"

@@ -29,8 +29,10 @@ std::vector<CaseKey> make_table() {
         {.path = "particles.spacing", .type = number, .required = true, .min = above(0),
          .example = "0.01", .unit = "m", .doc = "Initial particle spacing dp.",
          .field = SPHCAST_FIELD(c.spacing)},
-        {.path = "particles.smoothing_ratio", .type = number, .default_yaml = "1.3",
-         .min = at_least(1), .max = at_most(3), .doc = "Smoothing length over spacing, h/dp.",
+        {.path = "particles.smoothing_ratio", .type = number, .default_yaml = "1.3", .modern_default = "2",
+         .min = at_least(1), .max = at_most(3),
+         .doc = "Smoothing length over spacing, h/dp (Wendland C2 wants about 2: at 1.3 and 1.7 the 2D tank at rest "
+                "keeps moving).",
          .field = SPHCAST_FIELD(c.smoothing_ratio)},
 
         {.path = "fluid.density", .type = number, .default_yaml = "1000", .min = above(0),
@@ -66,12 +68,14 @@ std::vector<CaseKey> make_table() {
         // Resolved before every other key: its choice picks the other keys' defaults.
         {.path = "numerics.scheme", .type = choice, .default_yaml = "paper", .choices = {"paper", "modern"},
          .doc = "Preset of the numerics' defaults: the paper's scheme (He et al. 2011), or the modern one "
-                "(Fourtakas density diffusion, artificial viscosity alpha = 0.02, no MLS; the kernel and flux as given). "
+                "(Fourtakas density diffusion, artificial viscosity alpha = 0.02, no MLS, Wendland C2 at h = 2 dp; the flux as "
+                "given). "
                 "Keys given in the case override it.",
          .field = SPHCAST_FIELD(c.scheme)},
-        {.path = "numerics.kernel", .type = choice, .default_yaml = "cubic_spline",
+        {.path = "numerics.kernel", .type = choice, .default_yaml = "cubic_spline", .modern_default = "wendland_c2",
          .choices = {"cubic_spline", "wendland_c2"},
-         .doc = "Smoothing kernel: the paper's cubic spline (Eq. 4) or Wendland C2.",
+         .doc = "Smoothing kernel: the paper's cubic spline (Eq. 4) or Wendland C2, which does not pair particles "
+                "where little dissipation is left (Dehnen & Aly 2012).",
          .field = SPHCAST_FIELD(c.kernel)},
         {.path = "numerics.flux", .type = choice, .default_yaml = "paper", .choices = {"paper", "riemann"},
          .doc = "Pressure and mass exchange between fluid particles: the paper's Eqs. 5-7, or the low-dissipation "
