@@ -270,6 +270,9 @@ inline const std::uint8_t* halo_markers(const ParticleGroup& g) {
 inline const std::uint8_t* edge_markers(const ParticleGroup& g) {
     return g.has("edge") ? integer_field<std::uint8_t>(g, "edge") : nullptr;
 }
+inline std::uint8_t* edge_markers(ParticleGroup& g) {
+    return g.has("edge") ? integer_field<std::uint8_t>(g, "edge") : nullptr;
+}
 
 // The particles of g that are its own, not ghost copies.
 inline std::size_t owned_count(const ParticleGroup& g) {

@@ -380,7 +380,7 @@ void Decomposition<D>::build_halo(ParticleGroup& g, GroupHalo& h, real support) 
     h.clear();
     const VectorRef<D> x = vector_field<D>(g, "position");
     const std::uint8_t* halo = halo_flags(g);
-    std::uint8_t* edge = g.has("edge") ? integer_field<std::uint8_t>(g, "edge") : nullptr;
+    std::uint8_t* edge = edge_markers(g);
     const double reach = double(support) * 1.0001;  // a margin: rounding never loses a ghost
     std::vector<int> procs(static_cast<std::size_t>(size_)), to;
     for (std::size_t i = 0; i < g.size(); ++i) {

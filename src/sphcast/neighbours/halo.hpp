@@ -65,5 +65,9 @@ public:
 inline void refresh_halo(const Halo* halo, ParticleGroup& g, const FieldNames& fields) {
     if (halo) halo->refresh(g, fields);
 }
+// Posts a refresh where there is a halo, to arrive while the next pass runs its interior.
+inline void post_halo(const Halo* halo, ParticleGroup& g, const FieldNames& fields) {
+    if (halo) halo->post_refresh(g, fields);
+}
 
 }  // namespace sphcast

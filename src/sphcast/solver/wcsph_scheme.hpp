@@ -183,21 +183,21 @@ public:
         if (c_.wall_pressure) wall_pressures();
         if (c_.no_slip) no_slip_velocities(p);  // its own refreshes would complete the one below early
         if (c_.wall_pressure) {
-            post_refresh(p.wall, {"pressure", "density"});
+            post_halo(halo, p.wall, {"pressure", "density"});
             refresh_halo(halo, p.inlet, {"pressure", "density"});
         }
         std::tie(limits.courant, limits.force) = fluid_rates();                           // Eqs. 5-7, 9, 21, 14
         if (c_.shifting.enabled) {
             refresh_halo(halo, p.fluid, read_after_fluid_pass_);  // the surface pass reads every neighbour's
             shifting_near_free_surface();
-            post_refresh(p.fluid, {"shifting_velocity"});
+            post_halo(halo, p.fluid, {"shifting_velocity"});
             if (!viscous()) shift_in_continuity();  // else in the viscous pass, over the same neighbours
         } else {
-            post_refresh(p.fluid, read_after_fluid_pass_);
+            post_halo(halo, p.fluid, read_after_fluid_pass_);
         }
         if (viscous()) {
             boundary_strain_rates();  // reads the melt's velocities only
-            if (c_.no_slip) post_refresh(p.wall, {"strain_rate"});
+            if (c_.no_slip) post_halo(halo, p.wall, {"strain_rate"});
             refresh_halo(halo, p.inlet, {"strain_rate"});
             limits.force = viscous_rates();                                               // Eqs. 6, 14
         }
@@ -212,9 +212,6 @@ private:
         return {grid, v.position, v, self};
     }
 
-    void post_refresh(ParticleGroup& g, const FieldNames& fields) const {
-        if (nb_->halo) nb_->halo->post_refresh(g, fields);
-    }
     // The melt a pass computes; while refreshes are in flight, its interior first.
     Targets melt_targets() const {
         Targets t = fluid_.targets();
@@ -307,7 +304,7 @@ private:
             gather(s, i, w.position[i], kernel_, source(nb_->wall, wall_, true), NoSlipFromWalls{});
             finish(s, i);
         });
-        post_refresh(p.wall, {"velocity"});  // read by the melt's pass
+        post_halo(nb_->halo, p.wall, {"velocity"});  // read by the melt's pass
     }
 
     // Pass 1 over the melt; returns the smallest Courant and force limits of Eq. 14 (the force
