@@ -53,6 +53,12 @@ TEST(Validation, HydrostaticTank3D) {
     expect_tank_at_rest(run_shipped_case("hydrostatic_3d"));
 }
 
+// The modern preset, the same bars. Measured: residual speed 0.74 %, bottom +1.26 %, gradient
+// +1.33 %, mean nearest distance 0.985 dp (the cubic spline at 1.3 dp: 0.60 %, +1.57 %, 0.996 dp).
+TEST(Validation, HydrostaticTank3DModernScheme) {
+    expect_tank_at_rest(run_shipped_case("hydrostatic_3d", {"numerics.scheme=modern"}));
+}
+
 // Dam-break front against Martin & Moyce: front speed over 1.4 <= T <= 3 within 3 %, RMS
 // after the best shift in [0, 0.4] within 4 %, raw RMS within 15 %; the column's residual
 // height at the back wall H(tau) against their height data within 5 % RMS over the at least
