@@ -125,9 +125,10 @@ void OccupancyGrid<D>::sample(double time, std::span<const std::int64_t> cell_su
         throw InputError("occupancy sample: " + std::to_string(cell_sums.size()) + " sums for " +
                          std::to_string(cavity_list_.size()) + " cavity cells");
     update_full_fraction(h);
+    const auto fraction = [&](std::size_t k) { return double(cell_sums[k * stride]) * fraction_unit; };  // of cell k's volume
     for_each_particle(cavity_list_.size(), [&](std::size_t k) {
         const std::size_t c = cavity_list_[k];
-        const bool full = double(cell_sums[k * stride]) * fraction_unit >= metal_threshold * full_fraction_[k];
+        const bool full = fraction(k) >= metal_threshold * full_fraction_[k];
         metal_[c] = full ? 1 : 0;
         if (full && time < fill_time_[c]) fill_time_[c] = time;
     });
@@ -135,8 +136,7 @@ void OccupancyGrid<D>::sample(double time, std::span<const std::int64_t> cell_su
     for (std::size_t c : cavity_list_) metal_count_ += metal_[c];
     double volume = 0;  // in cavity_list_ order, so the same sum on any thread count
     for (std::size_t k = 0; k < cavity_list_.size(); ++k) {
-        const double f = double(cell_sums[k * stride]) * fraction_unit;
-        if (full_fraction_[k] > 0) volume += std::min(f / full_fraction_[k], 1.0);
+        if (full_fraction_[k] > 0) volume += std::min(fraction(k) / full_fraction_[k], 1.0);
     }
     metal_volume_ = volume / double(cavity_list_.size());
 }
