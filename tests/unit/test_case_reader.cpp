@@ -141,6 +141,8 @@ TEST(CaseReader, ModernSchemePresetsItsDefaultsAndTheCaseOverridesThem) {
     EXPECT_EQ(paper.smoothing_ratio, 1.3);
     EXPECT_EQ(modern.kernel, "wendland_c2");
     EXPECT_EQ(modern.smoothing_ratio, 2.0);
+    EXPECT_EQ(paper.lj_speed, "max_velocity");
+    EXPECT_EQ(modern.lj_speed, "gate");
     const Case given = read_case_text(minimal + "numerics: {artificial_viscosity: {alpha: 0.2}, scheme: modern}\n", "min.yaml");
     EXPECT_EQ(given.av_alpha, 0.2);
     EXPECT_EQ(given.density_diffusion, "fourtakas");
@@ -177,6 +179,7 @@ TEST(CaseReader, ReadsEveryKeyOfAFile) {
     EXPECT_EQ(c.max_dt, 0.001);
     EXPECT_EQ(c.wall_slip, WallSlip::free_slip);
     EXPECT_EQ(c.lj_strength, 2.5);
+    EXPECT_EQ(c.lj_speed, "gate");
     EXPECT_EQ(c.lj_r0_ratio, 0.9);
     EXPECT_EQ(c.lj_n1, 6);
     EXPECT_EQ(c.lj_n2, 3);

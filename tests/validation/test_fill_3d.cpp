@@ -124,4 +124,30 @@ TEST(Fill3D, PaperDieModel2FillsAtTheInletFlowRate) {
     expect_fills_at_the_inlet_flow_rate(paper_die("die_model2_3d", 0.003, {"walls.slip=free-slip"}), 0.9, 0.5, 0.10);
 }
 
+// die_model2's start on the modern preset at alpha = 0.02, at the shipped 1.5 mm: for its
+// first 4 ms the melt rises up the straight sprue at the shot's 9 m/s. The inlet's outer
+// particles leave it 0.7 dp from the wall particles of the faceted sprue and its rim, inside
+// Eq. 9's reach (r0 = dp). With D at the case's max_velocity (30 m/s, chosen for c0: D = 900
+// m^2/s^2) they were thrown at up to 94 m/s within four steps and the worst step's density
+// deviation was 32.5 % (`walls.lj_speed: max_velocity`: still 84.9 m/s at 4 ms; the paper's
+// scheme, damped by alpha = 0.2, 37.7 m/s at 0.25 ms and 112.8 m/s at 0.75 ms); with D at the
+// gate velocity (81 m^2/s^2) the fastest particle stays near the gate jets' 30 m/s that the
+// case names and the worst step is 6.9 % (about 1 % at the outputs). 25 s on one thread.
+TEST(Fill3D, DieModel2StartAtLowDissipationKeepsTheMeltTogether) {
+    const Case c = read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/die_model2_3d.yaml",
+                             {"numerics.scheme=modern", "numerics.artificial_viscosity.alpha=0.02", "numerics.shifting.enabled=true"});
+    CaseSetup<3> s = build_case_setup<3>(c);
+    Simulation<3> sim(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet));
+    double fastest = 0;
+    while (sim.time() < 0.004 * (1 - 1e-12)) {
+        sim.step(0.004);
+        const VectorRef<3> v = vector_field<3>(sim.particles().fluid, "velocity");
+        for (std::size_t i = 0; i < sim.particles().fluid.size(); ++i) fastest = std::max(fastest, double(norm(v[i])));
+    }
+    std::printf("first 4 ms: fastest particle %.1f m/s, density deviation %.2f %%, %zu particles\n", fastest,
+                100 * sim.max_density_deviation(), sim.particles().fluid.size());
+    EXPECT_LT(fastest, 1.5 * c.max_velocity);
+    EXPECT_LT(sim.max_density_deviation(), 0.10);
+}
+
 }  // namespace

@@ -81,14 +81,15 @@ TEST(SChannel, FrontFollowsTheConvergedRunAtTheShippedSpacing) {
 }
 
 // The modern preset at the alpha = 0.02 (the S-channel's file sets 0.2 for the paper's
-// scheme, so it is given here) stops at 75.9 ms, 47 % full (on the cubic spline at 1.3 dp, the
+// scheme, so it is given here) stops at 81.3 ms, 52 % full (75.9 ms with the walls' repulsion at
+// max_velocity rather than the gate velocity; on the cubic spline at 1.3 dp, the
 // preset before Wendland C2 at 2 dp, at 93.6 ms, its melt clumping: README); with particle
 // shifting it runs to 98 % full without the run guard stopping it. The injected volume then is
-// dp^2 per particle: 0.859 of the cavity at 134.5 ms (21 930 particles; the cubic spline 0.865
+// dp^2 per particle: 0.862 of the cavity at 135.0 ms (22 020 particles; the cubic spline 0.865
 // at 135.5 ms; the paper's scheme 1.028 at 161.0 ms; 156 ms is the cavity over the gate's
 // flow). The bar's low end, 0.8, allows for the occupancy grid counting cells at least half full
 // as full, which here puts the fill 9-14 % ahead of the injected volume all through the run
-// (series.csv; metal_volume_fraction, 0.857, follows the injected volume). Without the shift's
+// (series.csv; metal_volume_fraction, 0.859, follows the injected volume). Without the shift's
 // part of the continuity equation the melt spread at its rest density and reached 98 % with
 // 0.833 even at alpha = 0.2 (cubic spline).
 // 175 s on one thread.
@@ -105,7 +106,7 @@ TEST(SChannel, ModernSchemeWithShiftingFillsToTheEnd) {
     EXPECT_GE(r.at("fill_fraction"), 0.98);
     EXPECT_GE(volume, 0.8);
     EXPECT_LE(volume, 1.1);
-    // The metal the cells hold, smoothed, is the metal injected (0.857 against 0.859): the cells
+    // The metal the cells hold, smoothed, is the metal injected (0.859 against 0.862): the cells
     // count ahead of the volume, not the volume ahead of the metal.
     EXPECT_NEAR(r.at("metal_volume_fraction"), volume, 0.03);
     EXPECT_EQ(r.at("particles_outside_walls"), 0.0);

@@ -141,10 +141,13 @@ TEST(Validation, PoiseuilleProfile) {
 // particle shifting the stagnation pressure is within 5 % of rho0 U^2 / 2 and its noise at most
 // 0.6 of that without shifting, on the cubic spline at h = 1.3 dp, where it was measured: +4.5 %
 // and 13.4 % of rho0 U^2 / 2, against -8.3 % and 27.6 % without shifting (the paper's scheme
-// -8.1 % and 19.8 %; the noise is the jet's transverse acoustic mode, README). On the preset's
-// Wendland C2 at 2 dp: +1.2 % and 17.9 %, against -5.4 % and 29.2 % (a ratio of 0.61).
+// -8.1 % and 19.8 %; the noise is the jet's transverse acoustic mode, README), with the walls'
+// repulsion at max_velocity (the preset's at the gate velocity, 8.7 m/s against 10: +5.1 % and
+// 13.4 %, against -9.9 % and 25.1 %). On the preset's Wendland C2 at 2 dp: +1.6 % and 17.3 %,
+// against -5.3 % and 25.2 % (a ratio of 0.69; with D at max_velocity +1.2 %, 17.9 %, -5.4 %, 29.2 %).
 TEST(Validation, JetImpingementWithShifting) {
-    const std::vector<std::string> cubic = {"numerics.scheme=modern", "numerics.kernel=cubic_spline", "particles.smoothing_ratio=1.3"};
+    const std::vector<std::string> cubic = {"numerics.scheme=modern", "numerics.kernel=cubic_spline", "particles.smoothing_ratio=1.3",
+                                            "walls.lj_speed=max_velocity"};
     std::vector<std::string> shifting = cubic;
     shifting.push_back("numerics.shifting.enabled=true");
     const RunReport modern = run_shipped_case("jet_impingement_2d", cubic);
@@ -158,8 +161,9 @@ TEST(Validation, JetImpingementWithShifting) {
 
 // The jet's two targets together: the Riemann flux with particle shifting and walls that push
 // with their extrapolated pressure only (a Lennard-Jones strength of 0.001, a backstop; the
-// repulsion added a third of the noise), on the preset's Wendland C2 at h = 2 dp: -2.6 % and
-// 3.0 % of rho0 U^2 / 2 (on the cubic spline at 1.3 dp -1.2 % and 4.3 %). Not a preset:
+// repulsion added a third of the noise), on the preset's Wendland C2 at h = 2 dp: -2.2 % and
+// 2.1 % of rho0 U^2 / 2 (-2.6 % and 3.0 % with D at max_velocity; on the cubic spline at
+// 1.3 dp -1.2 % and 4.3 %). Not a preset:
 // through walls that weak 14 particles leave the S-channel's cavity (README).
 TEST(Validation, JetImpingementRiemannFluxShiftingPressureWalls) {
     const RunReport r = run_shipped_case("jet_impingement_2d", {"numerics.scheme=modern", "numerics.flux=riemann",

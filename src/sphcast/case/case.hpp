@@ -161,7 +161,8 @@ struct Case {
     // walls
     WallSlip wall_slip = WallSlip::no_slip;
     bool wall_pressure = true;     // walls carry the fluid's extrapolated pressure
-    double lj_strength = 1.0;      // D = lj_strength * max_velocity^2, Eq. 9
+    double lj_strength = 1.0;      // D = lj_strength * v^2, Eq. 9
+    std::string lj_speed = "max_velocity";  // v: max_velocity | gate (the fastest gate velocity)
     double lj_r0_ratio = 1.0;      // r0 / dp
     int lj_n1 = 12;
     int lj_n2 = 4;

@@ -26,6 +26,7 @@ SolverConfig solver_config_of(const Case& c) {
     s.no_slip = c.wall_slip == WallSlip::no_slip;
     s.wall_pressure = c.wall_pressure;
     s.lj = {real(c.lj_strength * c.max_velocity * c.max_velocity), real(c.lj_r0_ratio * c.spacing), c.lj_n1, c.lj_n2};
+    if (c.lj_speed == "gate") s.lj_gate_strength = c.lj_strength;
     s.gravity = c.gravity;
     s.time_step = {c.cfl_factor, c.force_factor, c.viscous_factor, c.max_dt};
     for (const BoxSpec& b : c.outlets) s.outlets.push_back({b.min, b.max});

@@ -70,6 +70,9 @@ struct SolverConfig {
     bool no_slip = true;           // walls extrapolate the fluid velocity (physics/no_slip.hpp)
     bool wall_pressure = true;     // walls carry the fluid's extrapolated pressure
     LennardJonesWall lj;           // Eq. 9
+    // > 0: Eq. 9's D is this times the square of the inlet's fastest gate velocity instead
+    // (Simulation resolves it from its inlet's shot profile; without an inlet lj stays).
+    double lj_gate_strength = 0;
     std::array<double, 3> gravity{0, -9.81, 0};
     TimeStepFactors time_step;     // Eq. 15
     std::vector<OutletBox> outlets;  // fluid entering one leaves the run

@@ -21,10 +21,25 @@ Particles<D> make_particles(const SolverConfig& c, const Models<D>& models) {
     return p;
 }
 
+namespace {
+
+// Eq. 9's D at the shot's fastest gate velocity, where the configuration asks for it and the
+// run has an inlet.
+template <int D>
+SolverConfig with_gate_repulsion(SolverConfig c, const std::optional<Inlet<D>>& inlet) {
+    if (c.lj_gate_strength > 0 && inlet) {
+        const double v = inlet->profile().max_gate_velocity();
+        c.lj.strength = real(c.lj_gate_strength * v * v);
+    }
+    return c;
+}
+
+}  // namespace
+
 template <int D>
 Simulation<D>::Simulation(const SolverConfig& c, Particles<D> particles, const Domain<D>& domain, std::optional<Inlet<D>> inlet,
                           Models<D> models, std::unique_ptr<Distribution<D>> distribution)
-    : c_(c), scheme_(make_scheme<D>(c)), models_(std::move(models)), domain_(domain), p_(std::move(particles)),
+    : c_(with_gate_repulsion(c, inlet)), scheme_(make_scheme<D>(c_)), models_(std::move(models)), domain_(domain), p_(std::move(particles)),
       inlet_(std::move(inlet)), dist_(std::move(distribution)), time_(c.start_time) {
     models_ = physics_models<D>(c_, std::move(models_));
     scheme_->declare_fields(p_);

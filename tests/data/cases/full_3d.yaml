@@ -34,6 +34,7 @@ numerics:
 walls:
   slip: free-slip
   lj_strength: 2.5
+  lj_speed: gate
   lj_r0_ratio: 0.9
   lj_n1: 6
   lj_n2: 3
