@@ -24,13 +24,11 @@ Particles<D> make_particles(const SolverConfig& c, const Models<D>& models) {
 namespace {
 
 // Eq. 9's D at the shot's fastest gate velocity, where the configuration asks for it and the
-// run has an inlet.
+// run has an inlet that moves (a still one keeps D at max_velocity rather than no backstop).
 template <int D>
 SolverConfig with_gate_repulsion(SolverConfig c, const std::optional<Inlet<D>>& inlet) {
-    if (c.lj_gate_strength > 0 && inlet) {
-        const double v = inlet->profile().max_gate_velocity();
-        c.lj.strength = real(c.lj_gate_strength * v * v);
-    }
+    const double v = inlet ? inlet->profile().max_gate_velocity() : 0.0;
+    if (c.lj_gate_strength > 0 && v > 0) c.lj.strength = real(c.lj_gate_strength * v * v);
     return c;
 }
 
