@@ -149,7 +149,7 @@ std::vector<CaseKey> make_table() {
          .field = SPHCAST_FIELD(c.lj_strength)},
         {.path = "walls.lj_speed", .type = choice, .default_yaml = "max_velocity", .modern_default = "gate",
          .choices = {"max_velocity", "gate"},
-         .doc = "The speed v of the repulsion D: fluid.max_velocity (the paper's), or gate: the shot's fastest gate velocity, the speed the melt meets the walls with (fluid.max_velocity without an inlet).",
+         .doc = "The speed v of the repulsion D: fluid.max_velocity (the paper's), or gate: the shot's fastest gate velocity, the speed the melt meets the walls with (fluid.max_velocity where there is no inlet or its shot stands still).",
          .field = SPHCAST_FIELD(c.lj_speed)},
         {.path = "walls.lj_r0_ratio", .type = number, .default_yaml = "1.0", .min = above(0),
          .doc = "Repulsion cut-off r0 = lj_r0_ratio * dp.",
