@@ -1,10 +1,12 @@
 // Conservation: every pair term of the momentum equation is antisymmetric, so in a periodic
 // box without walls or gravity the total force sum m a vanishes to round-off, for the paper's
-// terms and the Riemann solver alike; and the modern terms keep the energy (kinetic plus the
-// Tait equation's elastic energy) of an inviscid flow over a thousand steps.
+// terms, the Riemann solver and Morris' viscous term alike; and the modern terms keep the
+// energy (kinetic plus the Tait equation's elastic energy) of an inviscid flow over a thousand
+// steps.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -96,6 +98,14 @@ TEST(Conservation, PairForcesCancelInAPeriodicBox) {
     riemann.flux = FluxChoice::riemann;
     EXPECT_LT(momentum_imbalance<2>(riemann), 1e-6);
     EXPECT_LT(momentum_imbalance<3>(riemann), 1e-6);
+    // Morris' viscous term, viscous enough to weigh as much as the pressure (nu = 0.01 m^2/s).
+    SolverConfig morris = modern;
+    morris.viscous_form = ViscousForm::morris;
+    morris.viscosity = 10;
+    const double morris_2d = momentum_imbalance<2>(morris), morris_3d = momentum_imbalance<3>(morris);
+    std::printf("Morris' viscous term: %.1e (2D), %.1e (3D)\n", morris_2d, morris_3d);
+    EXPECT_LT(morris_2d, 1e-6);
+    EXPECT_LT(morris_3d, 1e-6);
 }
 
 // Kinetic energy plus the elastic energy of Eq. 8, sum m e(rho) with

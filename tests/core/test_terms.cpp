@@ -1,11 +1,13 @@
 // The physics terms one by one, against hand computation: Tait EOS (Eq. 8), Lennard-Jones
 // wall force (Eq. 9), artificial viscosity (Eq. 7), continuity and pressure pair terms
-// (Eqs. 5-6), XSPH (Eq. 21), time-step limits (Eqs. 14-15) and the MLS density (Eqs. 16-20);
-// XSPH and MLS also through the loop layer's gather over a cell grid.
+// (Eqs. 5-6), XSPH (Eq. 21), time-step limits (Eqs. 14-15), the MLS density (Eqs. 16-20) and
+// Morris' viscous term; XSPH, MLS and Morris' term also through the loop layer's gather over a
+// cell grid.
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -17,6 +19,7 @@
 #include "sphcast/physics/continuity.hpp"
 #include "sphcast/physics/equation_of_state.hpp"
 #include "sphcast/physics/kernel.hpp"
+#include "sphcast/physics/laminar_viscosity.hpp"
 #include "sphcast/physics/lennard_jones.hpp"
 #include "sphcast/physics/mls.hpp"
 #include "sphcast/physics/momentum.hpp"
@@ -202,6 +205,59 @@ TEST(TermsXsph, GatherPassSmoothsTowardsNeighbour) {
         EXPECT_NEAR(total(s.xsph[0]), sign * expected, float_tol * expected) << "id " << id[k];
         EXPECT_EQ(total(s.xsph[1]), 0.0f);
     }
+}
+
+// ---------------------------------------------------------------- Morris' viscous term
+
+// On a lattice of n^D particles moving with v_x = y^2 (+ z^2), nabla^2 v_x = 2 (D - 1): Morris'
+// term at the centre particle, whose support is full, gives (mu / rho0) times that, v_y = v_z = 0.
+// Returns its relative error in x.
+template <int D, class Kernel>
+double laminar_viscosity_error(double h_over_dp) {
+    const real dp = 0.01f, rho0 = 1000, mu = 1e-3f;
+    SolverConfig c = config_for(dp);
+    c.h = h_over_dp * dp;
+    const Kernel kernel(real(c.h));
+    Particles<D> p = make_particles<D>(c);
+    const int n = 11, mid = n / 2;  // 5 dp on each side: beyond Wendland C2's 4 dp at h = 2 dp
+    std::array<int, D> k{};
+    while (true) {
+        Vec<D> x, v;
+        for (int a = 0; a < D; ++a) x[a] = real((k[a] - mid) * dp);
+        for (int a = 1; a < D; ++a) v[0] += x[a] * x[a];
+        add_fluid_particle<D>(p, x, v, real(rho0 * std::pow(dp, D)), rho0);
+        int a = 0;
+        while (a < D && ++k[a] == n) k[a++] = 0;
+        if (a == D) break;
+    }
+    CellGrid<D> grid;
+    grid.build(p.fluid, kernel.support(), Domain<D>{});
+    const FlowView<D> view = flow_view<D>(p.fluid);
+    std::size_t centre = 0;
+    while (norm(view.position[centre]) > real(0.1) * dp) ++centre;
+    struct Sums {
+        Vec<D, Pack> v_i;
+        Pack rho_i, mu_i;
+        Vec<D, Pack> acceleration{};
+    } s;
+    s.v_i = broadcast<Pack>(view.velocity[centre]);
+    s.rho_i = rho0;
+    s.mu_i = mu;
+    gather(s, centre, view.position[centre], kernel, Source<D, CellGrid<D>, FlowView<D>>{grid, view.position, view, true},
+           LaminarViscosity<false>{mu, real(0.01 * c.h * c.h)});
+    const double expected = mu / rho0 * 2 * (D - 1);
+    for (int a = 1; a < D; ++a) EXPECT_NEAR(total(s.acceleration[a]), 0, 1e-4 * expected);
+    return total(s.acceleration[0]) / expected - 1;
+}
+
+// Measured: cubic spline at h = 1.3 dp -0.02 % (2D), -1.5 % (3D); Wendland C2 at 2 dp -1.5 %,
+// -1.1 % (Brookshaw's Laplacian on a lattice; eta^2 = 0.01 h^2 takes up to 1.7 % off the
+// nearest neighbours' share).
+TEST(TermsLaminarViscosity, LaplacianOfAQuadraticShearFlow) {
+    const double c2 = laminar_viscosity_error<2, CubicSplineKernel<2>>(1.3), c3 = laminar_viscosity_error<3, CubicSplineKernel<3>>(1.3);
+    const double w2 = laminar_viscosity_error<2, WendlandC2Kernel<2>>(2.0), w3 = laminar_viscosity_error<3, WendlandC2Kernel<3>>(2.0);
+    std::printf("cubic 2D %+.3f %%, 3D %+.3f %%; Wendland C2 2D %+.3f %%, 3D %+.3f %%\n", 100 * c2, 100 * c3, 100 * w2, 100 * w3);
+    for (const double e : {c2, c3, w2, w3}) EXPECT_LT(std::abs(e), 0.02);
 }
 
 // ---------------------------------------------------------------- time step, Eqs. 14-15

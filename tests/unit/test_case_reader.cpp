@@ -143,6 +143,8 @@ TEST(CaseReader, ModernSchemePresetsItsDefaultsAndTheCaseOverridesThem) {
     EXPECT_EQ(modern.smoothing_ratio, 2.0);
     EXPECT_EQ(paper.lj_speed, "max_velocity");
     EXPECT_EQ(modern.lj_speed, "gate");
+    EXPECT_EQ(paper.viscous_form, "strain_rate");
+    EXPECT_EQ(modern.viscous_form, "strain_rate");
     const Case given = read_case_text(minimal + "numerics: {artificial_viscosity: {alpha: 0.2}, scheme: modern}\n", "min.yaml");
     EXPECT_EQ(given.av_alpha, 0.2);
     EXPECT_EQ(given.density_diffusion, "fourtakas");
@@ -167,6 +169,7 @@ TEST(CaseReader, ReadsEveryKeyOfAFile) {
     EXPECT_EQ(c.end_time, 2.5);
     EXPECT_EQ(c.output_interval, 0.05);
     EXPECT_EQ(c.output_times, (std::vector<double>{0.2, 1.25}));
+    EXPECT_EQ(c.viscous_form, "morris");
     EXPECT_FALSE(c.artificial_viscosity);
     EXPECT_EQ(c.av_alpha, 0.08);
     EXPECT_EQ(c.av_beta, 0.5);

@@ -380,5 +380,14 @@ TEST(HeatTransfer, FluidityLengthFollowsFlemingsAndThePourAndDieTemperatures) {
     EXPECT_LT(std::abs(colder.length / colder.predicted - 1), 0.1);
 }
 
+// The same strip with Morris' viscous term, which reads each melt particle's mushy viscosity
+// (LaminarViscosity<true>): measured 81.9 mm, -2.4 %, as with the strain rate to the 0.1 mm
+// printed (the heat the strip loses sets the length; the melt is held past f_r either way).
+TEST(HeatTransfer, FluidityLengthWithMorrisViscosity) {
+    const Fluidity r = fluidity({"thermal.melt.conductivity=475", "numerics.viscous_form=morris"});
+    ASSERT_GT(r.length, 0) << "the front did not freeze by time.end";
+    EXPECT_LT(std::abs(r.length / r.predicted - 1), 0.1);
+}
+
 }  // namespace
 }  // namespace sphcast

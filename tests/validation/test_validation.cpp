@@ -137,6 +137,16 @@ TEST(Validation, PoiseuilleProfile) {
     EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
 }
 
+// The same flow with Morris' viscous term (numerics.viscous_form: morris), ten times tighter:
+// measured 0.036 % at the end and 0.036 % at worst (the paper's Eq. 6 on the strain rate
+// 1.39 %: its steady flow runs 1.8 % slow, too much stress; Morris' 0.05 % fast).
+TEST(Validation, PoiseuilleProfileMorrisViscosity) {
+    const RunReport r = run_shipped_case("poiseuille_2d", {"numerics.viscous_form=morris"});
+    EXPECT_LT(r.at("poiseuille_l2_final"), 0.002);
+    EXPECT_LT(r.at("poiseuille_l2_transient_max"), 0.002);
+    EXPECT_EQ(r.at("particles_outside_walls"), 0.0);
+}
+
 // Jet impingement (cases/jet_impingement_2d.yaml: W = 10 mm at 8.7 m/s on a plate): with
 // particle shifting the stagnation pressure is within 5 % of rho0 U^2 / 2 and its noise at most
 // 0.6 of that without shifting, on the cubic spline at h = 1.3 dp, where it was measured: +4.5 %

@@ -141,6 +141,7 @@ struct Case {
     std::string scheme = "paper";  // the preset of the numerics' defaults: paper | modern
     std::string kernel = "cubic_spline";         // cubic_spline | wendland_c2
     std::string flux = "paper";                  // paper | riemann
+    std::string viscous_form = "strain_rate";    // strain_rate | morris
     std::string density_diffusion = "none";      // none | molteni | fourtakas
     double density_diffusion_delta = 0.1;
     bool artificial_viscosity = true;

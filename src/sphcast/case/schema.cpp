@@ -82,6 +82,11 @@ std::vector<CaseKey> make_table() {
                 "Riemann solver of Zhang, Hu & Adams (2017), which replaces Eq. 6's pressure part, the artificial "
                 "viscosity and the density diffusion between fluid particles.",
          .field = SPHCAST_FIELD(c.flux)},
+        {.path = "numerics.viscous_form", .type = choice, .default_yaml = "strain_rate", .choices = {"strain_rate", "morris"},
+         .doc = "The physical viscous term of the momentum equation: the paper's Eq. 6 on the shear strain rate "
+                "(a second pass over the neighbours), or the laminar form of Morris, Fox & Zhu (1997), which "
+                "reads the neighbours' velocities only and rides in the first pass.",
+         .field = SPHCAST_FIELD(c.viscous_form)},
         {.path = "numerics.density_diffusion.type", .type = choice, .default_yaml = "none", .modern_default = "fourtakas",
          .choices = {"none", "molteni", "fourtakas"},
          .doc = "Density diffusion in the continuity equation: Molteni & Colagrossi (2009), or with "

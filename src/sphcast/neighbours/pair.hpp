@@ -20,6 +20,10 @@ struct Pair {
 
     Vec<D, R> grad_w() const { return x_ij * dw; }
 
+    // x_ij . grad_i W_ij / (r_ij^2 + eta2), the pair factor of Brookshaw's (1985) SPH Laplacian,
+    // nabla^2 A_i ~ 2 sum_j V_j (A_i - A_j) F_ij; eta2 (0.01 h^2) keeps it finite as r_ij -> 0.
+    R laplacian_factor(real eta2) const { return r2 * dw / (r2 + eta2); }
+
     // The neighbours' value of a source field (a ScalarRef, VectorRef or TensorRef).
     template <class Ref>
     auto of(const Ref& field) const { return field.template load<R>(j); }

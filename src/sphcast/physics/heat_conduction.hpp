@@ -54,7 +54,7 @@ struct HeatConduction {
 
     template <int D, class R, class S>
     void pair(S& s, const Pair<D, R>& p, const ThermalView<D>& j) const {
-        const R f_ij = p.r2 * p.dw / (p.r2 + eta2);  // x_ij . grad_i W_ij / (r^2 + eta^2)
+        const R f_ij = p.laplacian_factor(eta2);
         add_where(p.near, s.conduction, k_ij * p.of(j.volume) * (s.t_i - p.of(j.temperature)) * f_ij);
     }
 };

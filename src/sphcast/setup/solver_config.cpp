@@ -16,6 +16,7 @@ SolverConfig solver_config_of(const Case& c) {
     s.sound_speed = c.c0();
     s.gamma = c.gamma;
     s.viscosity = c.viscosity;
+    s.viscous_form = c.viscous_form == "morris" ? ViscousForm::morris : ViscousForm::strain_rate;
     s.artificial_viscosity = c.artificial_viscosity;
     s.av_alpha = c.av_alpha;
     s.av_beta = c.av_beta;

@@ -22,6 +22,11 @@ enum class DensityDiffusionChoice { none, molteni, fourtakas };
 // Eq. 6, the artificial viscosity and the density diffusion between fluid particles.
 enum class FluxChoice { paper, riemann };
 
+// The physical viscous term: the paper's Eq. 6 on the strain rate (physics/momentum.hpp), a
+// pass of its own, or the laminar form of Morris, Fox & Zhu 1997 (physics/laminar_viscosity.hpp)
+// in the melt's first pass.
+enum class ViscousForm { strain_rate, morris };
+
 // Particle shifting (physics/particle_shifting.hpp).
 struct ShiftingConfig {
     bool enabled = false;
@@ -58,6 +63,7 @@ struct SolverConfig {
     double sound_speed = 10;       // c0, Eq. 8
     double gamma = 7;              // Tait exponent, Eq. 8
     double viscosity = 0;          // dynamic mu [Pa s], Eq. 6
+    ViscousForm viscous_form = ViscousForm::strain_rate;
     bool artificial_viscosity = true;
     double av_alpha = 0.1, av_beta = 0;   // Eq. 7
     double xsph_epsilon = 0.3;     // Eq. 21 (0: off)

@@ -4,30 +4,34 @@
 // artificial viscosity, Tait's equation of state, Lennard-Jones walls (which here also carry
 // the fluid's pressure and, for no-slip, its extrapolated velocity), XSPH and the MLS density
 // filter; and as options the density diffusion of Molteni & Colagrossi (2009) or Fourtakas et
-// al. (2019) in the continuity equation, particle shifting and the Wendland C2 kernel (the
-// kernel is the class's template parameter). The passes of a step, in order (rates()):
+// al. (2019) in the continuity equation, the Riemann flux, Morris' laminar viscosity, particle
+// shifting and the Wendland C2 kernel (the kernel is the class's template parameter). The
+// passes of a step, in order (rates()):
 //
 //   every mls_interval steps  MLS density of the melt               Eqs. 16-20
 //   per particle              Tait pressure of the melt             Eq. 8
 //   walls, inlet <- melt      extrapolated pressure                 (physics/wall_pressure.hpp)
 //   walls <- melt, walls      no-slip velocity                      (physics/no_slip.hpp)
 //   melt <- all               density rate (and its diffusion),     Eqs. 5, 6, 7, 9, 21, 14
-//                             strain rate, pressure and artificial
-//                             viscosity, walls' Eq. 9, XSPH, Courant limit
+//                             strain rate (or Morris' viscous term),
+//                             pressure and artificial viscosity,
+//                             walls' Eq. 9, XSPH, Courant limit
 //                             and the concentration gradient for particle shifting
 //   melt near a free surface  shifting along it                     (physics/particle_shifting.hpp)
-//   melt <- all               the shift's part of Eq. 5 (inviscid)  (physics/particle_shifting.hpp)
-//   walls, inlet <- all       strain rate (no-slip walls, inlet)    (for Eq. 6)
+//   melt <- all               the shift's part of Eq. 5 (without    (physics/particle_shifting.hpp)
+//                             the strain-rate passes)
+//   walls, inlet <- all       strain rate (no-slip walls, inlet)    (for Eq. 6 on the strain rate)
 //   melt <- all               viscous stress (and the shift's part  Eq. 6, then the force limit of Eq. 14
 //                             of Eq. 5: one pass fewer)
 //
 // Which terms act between which groups is written out in the constructor; the options
-// (artificial viscosity, XSPH, density diffusion, shifting, no-slip, wall pressure) are resolved
-// there once, into compile-time term lists, so no neighbour loop tests them.
+// (artificial viscosity, XSPH, density diffusion, the viscous form, shifting, no-slip, wall
+// pressure) are resolved there once, into compile-time term lists, so no neighbour loop tests them.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 
@@ -39,6 +43,7 @@
 #include "sphcast/physics/density_diffusion.hpp"
 #include "sphcast/physics/equation_of_state.hpp"
 #include "sphcast/physics/kernel.hpp"
+#include "sphcast/physics/laminar_viscosity.hpp"
 #include "sphcast/physics/flow_fields.hpp"
 #include "sphcast/physics/lennard_jones.hpp"
 #include "sphcast/physics/mls.hpp"
@@ -60,7 +65,7 @@ public:
     template <class R>
     struct FluidSums {
         Vec<D, R> v_i;
-        R rho_i, c_i, p_i, p_over_rho2_i;
+        R rho_i, c_i, p_i, p_over_rho2_i, mu_i;
         R density_rate{};                       // Eq. 5
         SymTensor<D, R> strain{};               // for Eq. 6
         R divergence{};
@@ -111,7 +116,7 @@ public:
     explicit WcsphScheme(const SolverConfig& c)
         : c_(c), kernel_(real(c.h)), eos_(real(c.rest_density), real(c.sound_speed), real(c.gamma)) {
         for (int a = 0; a < D; ++a) gravity_[a] = real(c.gravity[a]);
-        if (viscous()) read_after_fluid_pass_.push_back("strain_rate");
+        if (strain_rate_viscosity()) read_after_fluid_pass_.push_back("strain_rate");
         if (c.shifting.enabled) read_after_fluid_pass_.push_back("position_divergence");
         const ArtificialViscosity av{real(c.h), real(c.av_alpha), real(c.av_beta), eos_};
         const Xsph xsph{real(c.xsph_epsilon)};
@@ -124,10 +129,17 @@ public:
         const ParticleShifting shifting{real(c.shifting.anti_clumping), 1 / kernel_.value(real(c.spacing))};
         const WallRepulsion walls{c.lj};
         const InletRepulsion control{c.lj};
+        const LaminarViscosity<false> laminar{real(c.viscosity), real(0.01 * c.h * c.h)};
+        const LaminarViscosity<true> laminar_own{laminar.mu, laminar.eta2};
+        // 0: the strain rate for Eq. 6; 1: Morris' term; 2: Morris' term with each melt
+        // particle's viscosity (heat transfer declares it, solver/heat_transfer.cpp).
+        viscous_kind_ = !morris_viscosity() ? 0 : c.thermal.enabled ? 2 : 1;
         // Pass 1 for the melt: what acts from each group.
+        with_choice<3>([&](auto viscous_choice) {
         with_choice<4>([&](auto flux_kind) {
         with_flags([&](auto use_av, auto use_xsph, auto use_shifting) {
-            constexpr int kind = decltype(flux_kind)::value;
+            constexpr int kind = decltype(flux_kind)::value, viscous = decltype(viscous_choice)::value;
+            constexpr bool strain = viscous == 0;
             constexpr bool with_shifting = decltype(use_shifting)::value;
             constexpr bool with_riemann = kind == 3, with_paper = !with_riemann;
             constexpr bool with_av = decltype(use_av)::value && with_paper, with_xsph = decltype(use_xsph)::value;
@@ -135,31 +147,35 @@ public:
             constexpr bool with_hydrostatic = kind == int(DensityDiffusionChoice::fourtakas);
             auto moving = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x, const CellGrid<D>& grid,
                                     const FlowView<D>& j, bool self, const auto&... more) {
-                gather(s, i, x, kernel_, source(grid, j, self), StrainRate{}, term_if<with_paper>(Continuity{}),
+                gather(s, i, x, kernel_, source(grid, j, self), term_if<strain>(StrainRate{}), term_if<with_paper>(Continuity{}),
                        term_if<with_paper>(PressureGradient{}), term_if<with_av>(av), term_if<with_riemann>(riemann),
                        term_if<with_xsph>(xsph), term_if<with_diffusion>(molteni), term_if<with_hydrostatic>(fourtakas),
                        term_if<with_shifting>(shifting), more...);
             };
+            // The inlet and the walls stay liquid: their viscosity is the melt's as poured.
             from_fluid_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
-                moving(s, i, x, nb_->fluid, fluid_, true);
+                moving(s, i, x, nb_->fluid, fluid_, true, term_if<viscous == 1>(laminar), term_if<viscous == 2>(laminar_own));
             };
             from_inlet_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
-                moving(s, i, x, nb_->inlet, inlet_, false, control);
+                moving(s, i, x, nb_->inlet, inlet_, false, control, term_if<!strain>(laminar));
             };
         }, c.artificial_viscosity, c.xsph_epsilon > 0, c.shifting.enabled);
         }, flux);
         with_flags([&](auto use_wall_pressure, auto use_no_slip, auto use_shifting) {
             constexpr bool pushes = decltype(use_wall_pressure)::value, shears = decltype(use_no_slip)::value;
+            constexpr bool strain = decltype(viscous_choice)::value == 0;
             from_wall_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
                 gather(s, i, x, kernel_, source(nb_->wall, wall_, false), walls,
                        term_if<pushes>(ContinuityAgainstWalls{}), term_if<pushes>(PressureGradient{}),
-                       term_if<shears>(StrainRate{}), term_if<decltype(use_shifting)::value>(shifting));
+                       term_if<shears && strain>(StrainRate{}), term_if<shears && !strain>(laminar),
+                       term_if<decltype(use_shifting)::value>(shifting));
             };
         }, c.wall_pressure, c.no_slip, c.shifting.enabled);
+        }, viscous_kind_);
     }
 
     void declare_fields(Particles<D>& p) const override {
-        declare_flow_fields(p, FlowFieldOptions{viscous(), c_.xsph_epsilon > 0, c_.no_slip, c_.shifting.enabled});
+        declare_flow_fields(p, FlowFieldOptions{strain_rate_viscosity(), c_.xsph_epsilon > 0, c_.no_slip, c_.shifting.enabled});
     }
 
     real support() const override { return kernel_.support(); }
@@ -169,6 +185,8 @@ public:
         fluid_ = flow_view<D>(p.fluid);
         inlet_ = flow_view<D>(p.inlet);
         wall_ = flow_view<D>(p.wall);
+        if (viscous_kind_ == 2 && !p.fluid.has("viscosity"))
+            throw std::logic_error("Morris' viscous term per particle, but the melt has no viscosity field");
         // In a distributed run each pass computes this process's particles, and the ghost
         // copies of the neighbours' particles then take the fields a later pass reads.
         const Halo* halo = nb.halo;
@@ -191,11 +209,11 @@ public:
             refresh_halo(halo, p.fluid, read_after_fluid_pass_);  // the surface pass reads every neighbour's
             shifting_near_free_surface();
             post_halo(halo, p.fluid, {"shifting_velocity"});
-            if (!viscous()) shift_in_continuity();  // else in the viscous pass, over the same neighbours
+            if (!strain_rate_viscosity()) shift_in_continuity();  // else in the viscous pass, over the same neighbours
         } else {
             post_halo(halo, p.fluid, read_after_fluid_pass_);
         }
-        if (viscous()) {
+        if (strain_rate_viscosity()) {
             boundary_strain_rates();  // reads the melt's velocities only
             if (c_.no_slip) post_halo(halo, p.wall, {"strain_rate"});
             refresh_halo(halo, p.inlet, {"strain_rate"});
@@ -206,7 +224,9 @@ public:
     }
 
 private:
-    bool viscous() const { return c_.viscosity > 0; }
+    // Eq. 6's viscous part on the strain rate, in passes of its own; Morris' term rides in pass 1.
+    bool strain_rate_viscosity() const { return c_.viscosity > 0 && c_.viscous_form == ViscousForm::strain_rate; }
+    bool morris_viscosity() const { return c_.viscosity > 0 && c_.viscous_form == ViscousForm::morris; }
 
     Source<D, CellGrid<D>, FlowView<D>> source(const CellGrid<D>& grid, const FlowView<D>& v, bool self) const {
         return {grid, v.position, v, self};
@@ -324,6 +344,7 @@ private:
             s.c_i = eos_.sound_speed(rho);
             s.p_i = f.pressure[i];
             s.p_over_rho2_i = f.pressure[i] / (rho * rho);
+            s.mu_i = f.viscosity.v ? f.viscosity[i] : real(c_.viscosity);
             const Vec<D> x = f.position[i];
             from_fluid_(s, i, x);
             from_inlet_(s, i, x);
@@ -468,6 +489,7 @@ private:
     Vec<D> gravity_{};
     // What the fluid pass writes that a later pass reads of its neighbours.
     FieldNames read_after_fluid_pass_;
+    int viscous_kind_ = 0;  // pass 1's viscous term (the constructor)
     const Neighbours<D>* nb_ = nullptr;
     FlowView<D> fluid_, inlet_, wall_;
     std::function<void(FluidSums<Pack>&, std::size_t, const Vec<D>&)> from_fluid_, from_inlet_, from_wall_;

@@ -17,6 +17,7 @@ time:
   output_interval: 0.05
   output_times: [0.2, 1.25]
 numerics:
+  viscous_form: morris
   artificial_viscosity:
     enabled: false
     alpha: 0.08
