@@ -13,14 +13,10 @@ template <int D>
 NeighbourSpacing neighbour_spacing(const ParticleGroup& fluid, double dp) {
     if (!(dp > 0)) throw InputError("neighbour_spacing: the particle spacing must be positive");
     const double reach = 2 * dp;  // a particle with no neighbour this close is not counted
-    // The melt's positions on their own (the grid sorts what it is built over).
-    ParticleGroup pts("spacing");
-    pts.declare({"position", FieldType::f32, D, FieldRole::property, false, ""});
-    pts.resize(fluid.size());
-    const VectorRef<D> from = vector_field<D>(fluid, "position"), x = vector_field<D>(pts, "position");
-    for (std::size_t k = 0; k < pts.size(); ++k) x.set(k, from[k]);
+    ParticleGroup pts = positions_of<D>(fluid, 0, fluid.size());
     CellGrid<D> grid;
     grid.build(pts, real(reach), Domain<D>{});
+    const VectorRef<D> x = vector_field<D>(pts, "position");
 
     std::vector<double> nearest;  // [dp], of the particles with a neighbour within reach
     nearest.reserve(pts.size());

@@ -335,4 +335,17 @@ private:
     std::vector<std::uint32_t> cell_start_;  // cell starts, one past the end last
 };
 
+// A group of the positions of g's particles [begin, end) alone, for a grid over particles that
+// must keep their order (CellGrid::build sorts the group it is built over; its `order` then
+// maps the copy back: copy k is particle begin + order[k] of g, or begin + k when empty).
+template <int D>
+ParticleGroup positions_of(const ParticleGroup& g, std::size_t begin, std::size_t end) {
+    ParticleGroup pts(g.name() + " positions");
+    pts.declare({"position", FieldType::f32, D, FieldRole::property, false, ""});
+    pts.resize(end - begin);
+    const VectorRef<D> from = vector_field<D>(g, "position"), x = vector_field<D>(pts, "position");
+    for (std::size_t k = 0; k < pts.size(); ++k) x.set(k, from[begin + k]);
+    return pts;
+}
+
 }  // namespace sphcast

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "sphcast/neighbours/cell_grid.hpp"
 
@@ -23,19 +24,12 @@ double lattice_wall_kernel_sum(const CubicSplineKernel<D>& kernel, double dp, in
 template <int D>
 void equalise_wall_masses(ParticleGroup& walls, std::size_t begin, std::size_t end, double dp, double rho0,
                           const CubicSplineKernel<D>& kernel, int rows) {
-    // The walls [begin, end) on their own, sorted into cells; "index" maps them back.
-    ParticleGroup pts("walls");
-    pts.declare({"position", FieldType::f32, D, FieldRole::property, false, ""});
-    pts.declare({"index", FieldType::u32, 1, FieldRole::property, false, ""});
-    pts.resize(end - begin);
-    const VectorRef<D> from = vector_field<D>(walls, "position"), x = vector_field<D>(pts, "position");
-    std::uint32_t* index = integer_field<std::uint32_t>(pts, "index");
-    for (std::size_t k = 0; k < pts.size(); ++k) {
-        x.set(k, from[begin + k]);
-        index[k] = std::uint32_t(begin + k);
-    }
+    // The walls [begin, end) on their own, sorted into cells; `order` maps them back.
+    ParticleGroup pts = positions_of<D>(walls, begin, end);
     CellGrid<D> grid;
-    grid.build(pts, kernel.support(), Domain<D>{});
+    std::vector<std::uint32_t> order;
+    grid.build(pts, kernel.support(), Domain<D>{}, nullptr, &order);
+    const VectorRef<D> x = vector_field<D>(pts, "position");
     std::vector<double> ideal(rows);
     for (int k = 0; k < rows; ++k) ideal[k] = lattice_wall_kernel_sum(kernel, dp, rows, k);
     const double lattice_mass = rho0 * std::pow(dp, D);
@@ -44,7 +38,7 @@ void equalise_wall_masses(ParticleGroup& walls, std::size_t begin, std::size_t e
     for (std::size_t w = 0; w < pts.size(); ++w) {
         double sum = 0;
         grid.for_each_neighbour(x, x[w], [&](std::size_t, const Vec<D>&, real r2) { sum += kernel.value(std::sqrt(r2)); });
-        const std::size_t i = index[w];
+        const std::size_t i = begin + (order.empty() ? w : order[w]);
         const int layer = std::clamp(int(std::lround(depth[i] / dp - 0.5)), 0, rows - 1);
         mass[i] = real(lattice_mass * std::clamp(ideal[layer] / sum, 0.25, 2.0));
     }
