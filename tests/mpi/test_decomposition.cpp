@@ -160,6 +160,16 @@ TEST(Decomposition, DamBreak2dIsBitIdenticalToOneProcess) {
     if (processes() > 1) { EXPECT_GT(fig.halo_max, 0u); }
 }
 
+// The same on the modern preset with Morris' viscous term, which rides in the first pass (no
+// strain rates to refresh between passes): bit-identical too.
+TEST(Decomposition, DamBreak2dMorrisViscosityIsBitIdenticalToOneProcess) {
+    const Case c = read_case(root("cases/dam_break_2d.yaml"),
+                             {"particles.spacing=0.0028575", "numerics.scheme=modern", "numerics.viscous_form=morris"});
+    const Comparison r = compare<2>(c, 70, SetUp::box);
+    if (rank() != 0) return;
+    expect_same(r, 500u);
+}
+
 // The 3D hydrostatic tank (H / dp = 10) for 40 steps: walls on five faces, no-slip, MLS.
 TEST(Decomposition, Hydrostatic3dIsBitIdenticalToOneProcess) {
     const Case c = read_case(root("cases/hydrostatic_3d.yaml"), {"particles.spacing=0.005"});
