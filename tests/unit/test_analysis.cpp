@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -234,6 +236,65 @@ TEST(DamBreakFront, NoFluidGivesNaNAndBadArgumentsThrow) {
     EXPECT_TRUE(std::isnan(dam_break_front<2>(p.fluid, 0.01, 0.0)));
     EXPECT_THROW(dam_break_front<2>(p.fluid, 0.0, 0.0), InputError);
     EXPECT_THROW(dam_break_front<2>(p.fluid, 0.01, 0.0, 0), InputError);
+}
+
+// A distributed run's front (DamBreakProbe): each part's own front, the largest of them as the
+// bound, the parts' neighbourhoods of it concatenated: the whole set's front exactly, for parts
+// cut across the front (where a part's own front is short of neighbours) and for parts
+// scattered at random. The melt: a block, a jittered tongue along the floor thinning to spray.
+TEST(DamBreakFront, PartsFindTheWholeSetsFront) {
+    const double dx = 0.01;
+    std::vector<std::array<double, 2>> melt;
+    for (int i = 0; i < 20; ++i)
+        for (int j = 0; j < 40; ++j) melt.push_back({(i + 0.5) * dx, (j + 0.5) * dx});
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> jitter(-0.3 * dx, 0.3 * dx);
+    for (int i = 0; i < 30; ++i)
+        for (int j = 0; j < (i < 20 ? 3 : i < 26 ? 2 : 1); ++j)
+            melt.push_back({0.2 + (i + 0.5) * dx + jitter(random), (j + 0.5) * dx + jitter(random)});
+    auto of = [](const std::vector<std::array<double, 2>>& points) {
+        Particles<2> p = empty_particles<2>();
+        for (const auto& x : points) add_drop<2>(p, x);
+        return p;
+    };
+    const double whole = dam_break_front<2>(of(melt).fluid, dx, 0.0);
+    ASSERT_GT(whole, 0.4);  // on the tongue, past the block
+    auto from_parts = [&](const std::vector<int>& part, int parts) {
+        std::vector<Particles<2>> p;
+        for (int q = 0; q < parts; ++q) {
+            std::vector<std::array<double, 2>> mine;
+            for (std::size_t i = 0; i < melt.size(); ++i)
+                if (part[i] == q) mine.push_back(melt[i]);
+            p.push_back(of(mine));
+        }
+        double bound = -std::numeric_limits<double>::infinity();
+        for (const auto& q : p) {
+            const double own = dam_break_front<2>(q.fluid, dx, 0.0);
+            if (!std::isnan(own)) bound = std::max(bound, own);
+        }
+        std::vector<double> near;
+        for (const auto& q : p)
+            for (double v : dam_break_front_neighbourhood<2>(q.fluid, dx, 0.0, bound)) near.push_back(v);
+        EXPECT_LT(near.size(), 2 * melt.size() / 4);  // the front's neighbourhood, not the melt
+        return dam_break_front_of<2>(near, dx, 0.0);
+    };
+    int short_of_neighbours = 0;
+    for (double cut = whole - 2 * dx; cut <= whole + 0.5 * dx; cut += 0.25 * dx) {
+        std::vector<int> part;
+        for (const auto& x : melt) part.push_back(x[0] < cut ? 0 : 1);
+        Particles<2> behind = empty_particles<2>();
+        for (std::size_t i = 0; i < melt.size(); ++i)
+            if (part[i] == 0) add_drop<2>(behind, melt[i]);
+        if (dam_break_front<2>(behind.fluid, dx, 0.0) < whole) ++short_of_neighbours;
+        EXPECT_EQ(from_parts(part, 2), whole) << "cut at x = " << cut;
+    }
+    EXPECT_GT(short_of_neighbours, 0);  // some cuts leave the part behind with a shorter front
+    for (int parts : {2, 3, 4}) {
+        std::uniform_int_distribution<int> pick(0, parts - 1);
+        std::vector<int> part;
+        for (std::size_t i = 0; i < melt.size(); ++i) part.push_back(pick(random));
+        EXPECT_EQ(from_parts(part, parts), whole) << parts << " scattered parts";
+    }
 }
 
 // A 250 k-particle block (an O(N^2) search would not end): its front is its last column.

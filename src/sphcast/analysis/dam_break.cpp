@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <span>
 #include <string_view>
 #include <utility>
 
@@ -146,10 +147,9 @@ bool parse_double(std::string_view s, double& v) {
     return ec == std::errc{} && end == s.data() + s.size() && std::isfinite(v);
 }
 
-}  // namespace
-
+// The front rule of dam_break_front over the first n positions of x.
 template <int D>
-double dam_break_front(const ParticleGroup& fluid, double spacing, double floor_y, int up_axis) {
+double front_among(const VectorRef<D>& x, std::size_t n, double spacing, double floor_y, int up_axis) {
     if (!(spacing > 0)) throw InputError("dam_break_front: the particle spacing must be positive");
     if (up_axis <= 0 || up_axis >= D)
         throw InputError("dam_break_front: the vertical axis must be 1" + std::string(D == 3 ? " or 2" : "") +
@@ -158,9 +158,8 @@ double dam_break_front(const ParticleGroup& fluid, double spacing, double floor_
     const double layer = front_layer_height * spacing;
 
     // Neighbours of layer particles can sit up to one radius outside the layer.
-    const VectorRef<D> x = vector_field<D>(fluid, "position");
     std::vector<std::uint32_t> nearby, candidates;
-    for (std::size_t i = 0; i < fluid.size(); ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
         if (!finite_position(x[i])) continue;
         const double h = x.c[up_axis][i] - floor_y;
         if (h < -radius || h >= layer + radius) continue;
@@ -178,8 +177,46 @@ double dam_break_front(const ParticleGroup& fluid, double spacing, double floor_
     return std::numeric_limits<double>::quiet_NaN();
 }
 
+}  // namespace
+
+template <int D>
+double dam_break_front(const ParticleGroup& fluid, double spacing, double floor_y, int up_axis) {
+    return front_among<D>(vector_field<D>(fluid, "position"), fluid.size(), spacing, floor_y, up_axis);
+}
+
+template <int D>
+std::vector<double> dam_break_front_neighbourhood(const ParticleGroup& fluid, double spacing, double floor_y, double x_from,
+                                                  int up_axis) {
+    const double radius = front_neighbour_radius * spacing, layer = front_layer_height * spacing;
+    const VectorRef<D> x = vector_field<D>(fluid, "position");
+    std::vector<double> points;
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+        const double h = x.c[up_axis][i] - floor_y;
+        if (!finite_position(x[i]) || h < -radius || h >= layer + radius || x.c[0][i] < x_from - radius) continue;
+        for (int a = 0; a < D; ++a) points.push_back(x.c[a][i]);
+    }
+    return points;
+}
+
+template <int D>
+double dam_break_front_of(std::span<const double> points, double spacing, double floor_y, int up_axis) {
+    const std::size_t n = points.size() / D;
+    std::array<std::vector<float>, D> c;
+    VectorRef<D> x;
+    for (int a = 0; a < D; ++a) {
+        c[a].resize(n);
+        for (std::size_t i = 0; i < n; ++i) c[a][i] = float(points[i * D + a]);  // floats, as they were
+        x.c[a] = c[a].data();
+    }
+    return front_among<D>(x, n, spacing, floor_y, up_axis);
+}
+
 template double dam_break_front<2>(const ParticleGroup&, double, double, int);
 template double dam_break_front<3>(const ParticleGroup&, double, double, int);
+template std::vector<double> dam_break_front_neighbourhood<2>(const ParticleGroup&, double, double, double, int);
+template std::vector<double> dam_break_front_neighbourhood<3>(const ParticleGroup&, double, double, double, int);
+template double dam_break_front_of<2>(std::span<const double>, double, double, int);
+template double dam_break_front_of<3>(std::span<const double>, double, double, int);
 
 FrontMetrics compare_front(const std::vector<FrontSample>& sim, const std::vector<FrontSample>& experiment,
                            double t_fit_lo, double t_fit_hi, double t_max) {

@@ -2,6 +2,7 @@
 // Dam-break (collapsing column) front: detection in a particle set and comparison with
 // Martin & Moyce (1952), n^2 = 2, whose table is cases/data/martin_moyce_n2_front.csv.
 // Dimensionless variables: T = t sqrt(2 g / a), Z = z / a for a column of base width a.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,19 @@ inline constexpr double front_layer_height = 10.0;
 // Throws InputError unless spacing > 0 and 0 < up_axis < D.
 template <int D>
 double dam_break_front(const ParticleGroup& fluid, double spacing, double floor_y, int up_axis = D - 1);
+
+// The front over particles spread across processes, without gathering them all: each
+// process's own front is a lower bound x_from of the whole set's (a particle with enough
+// neighbours here has them there too), and the rule at or beyond x_from reads only the lower
+// layer's particles within front_neighbour_radius behind it. dam_break_front_neighbourhood
+// lists those (their positions, D values each); dam_break_front_of applies the rule to such a
+// list concatenated from every process: the whole set's front, bit for bit, if it lies at or
+// beyond x_from (-infinity: every layer particle is listed).
+template <int D>
+std::vector<double> dam_break_front_neighbourhood(const ParticleGroup& fluid, double spacing, double floor_y, double x_from,
+                                                  int up_axis = D - 1);
+template <int D>
+double dam_break_front_of(std::span<const double> points, double spacing, double floor_y, int up_axis = D - 1);
 
 struct FrontSample {
     double T, Z;

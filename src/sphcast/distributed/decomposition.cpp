@@ -236,6 +236,19 @@ void Decomposition<D>::sum_in_place(std::vector<std::int64_t>& v) const {
     ++collectives_;
 }
 
+template <int D>
+std::vector<double> Decomposition<D>::concatenated(std::span<const double> v) const {
+    Timed t{comm_seconds_, &reduction_seconds_};
+    const int n = mpi_count(v.size());
+    std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(std::size_t(size_) + 1, 0);
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+    for (int q = 0; q < size_; ++q) offsets[std::size_t(q) + 1] = offsets[std::size_t(q)] + counts[std::size_t(q)];
+    std::vector<double> all(std::size_t(offsets.back()));
+    MPI_Allgatherv(v.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, comm_);
+    collectives_ += 2;
+    return all;
+}
+
 // The melt and the walls this process owns, weighted.
 template <int D>
 double Decomposition<D>::work(const Particles<D>& p) const {

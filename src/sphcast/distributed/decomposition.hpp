@@ -90,6 +90,7 @@ public:
     double sum(double v) const override { return reduce(v, MPI_SUM); }
     void sum_in_place(std::vector<std::int64_t>& v) const override;
     void min_in_place(std::span<double> v) const override;
+    std::vector<double> concatenated(std::span<const double> v) const override;
 
     int rank() const { return rank_; }
     int processes() const { return size_; }
@@ -152,7 +153,7 @@ private:
     // interior), and the reductions (the step's bounds, the sort's lattice, the run's figures).
     mutable double refresh_seconds_ = 0, reduction_seconds_ = 0;
     mutable std::size_t messages_ = 0, bytes_sent_ = 0, collectives_ = 0;  // point-to-point sends, their bytes, allreduces
-    mutable std::size_t gathers_ = 0;  // of every particle on process 0 (snapshots, the summary, checkpoints, validation probes)
+    mutable std::size_t gathers_ = 0;  // of every particle on process 0 (snapshots, the summary, checkpoints)
     mutable std::vector<Bytes> send_bytes_, recv_bytes_;  // per process, reused every step
     // A refresh on its way: its columns, the ghosts it fills and its own buffers (several
     // can be in flight; kept from step to step, as the buffers above).

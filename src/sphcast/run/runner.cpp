@@ -124,10 +124,7 @@ public:
             ++steps_here;
             check(guard, sim);
             particle_steps_ += dist_ ? dist_->sum(double(dist_->owned(sim.particles()))) : double(sim.particles().size());
-            if (probe_) {
-                const Simulation<D>& whole = seen(sim);
-                if (is_root_process()) probe_->sample(whole.time(), whole.particles());
-            }
+            if (probe_) probe_->sample(sim.time(), sim.particles(), AcrossProcesses<D>(dist_));
             if (fill_ && all_agree(fill_->due(sim.time()))) {
                 if (dist_) {
                     std::vector<std::int64_t> sums = fill_->part_sums(sim.particles(), is_root_process());

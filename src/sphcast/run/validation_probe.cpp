@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sphcast/analysis/dam_break.hpp"
 #include "sphcast/analysis/hydrostatic.hpp"
@@ -26,17 +27,20 @@ class HydrostaticProbe : public ArchivedProbe<D, HydrostaticProbe<D>> {
 public:
     explicit HydrostaticProbe(const Case& c) : c_(c), tank_(tank_of(c)), g_(c.gravity_magnitude()) {}
 
-    void sample(double time, const Particles<D>& p) override {
+    void sample(double time, const Particles<D>& p, const AcrossProcesses<D>& across) override {
         if (time < c_.start_time + 0.75 * (c_.end_time - c_.start_time)) return;
-        const double H = column_height(p);
-        std::vector<double> y, pr;
+        const double H = across.sum(column_height(p));
+        std::vector<double> band;  // (height above the floor, pressure) of the particles fitted
         const int up = D - 1;
         const VectorRef<D> x = vector_field<D>(p.fluid, "position");
         const float* pressure = p.fluid.scalar_data("pressure");
         for (std::size_t i = 0; i < p.fluid.size(); ++i) {
             const double h = x.c[up][i] - tank_.min[up];
-            if (h > 0.1 * H && h < 0.7 * H) { y.push_back(h); pr.push_back(pressure[i]); }
+            if (h > 0.1 * H && h < 0.7 * H) { band.push_back(h); band.push_back(pressure[i]); }
         }
+        band = across.concatenated(std::move(band));
+        std::vector<double> y, pr;
+        for (std::size_t k = 0; k < band.size(); k += 2) { y.push_back(band[k]); pr.push_back(band[k + 1]); }
         const LineFit fit = fit_line(y, pr);
         // The fluid's lowest face lies half a spacing above the wall particles.
         bottom_.push_back(fit.intercept + fit.slope * 0.5 * c_.spacing);
@@ -89,13 +93,13 @@ public:
         if (!c.validation.height_data.empty()) height_experiment_ = read_two_column_csv(c.validation.height_data, "tau", "H");
     }
 
-    void sample(double time, const Particles<D>& p) override {
+    void sample(double time, const Particles<D>& p, const AcrossProcesses<D>& across) override {
         const double T = (time - c_.start_time) * std::sqrt(2 * g_ / a_);
         if (!height_experiment_.empty() && (height_.empty() || T / std::sqrt(2.0) > height_.back().T)) {
-            const double h = dam_break_height<D>(p.fluid, c_.spacing, tank_.min[0], tank_.min[D - 1], D - 1);
+            const double h = highest(across, dam_break_height<D>(p.fluid, c_.spacing, tank_.min[0], tank_.min[D - 1], D - 1));
             if (std::isfinite(h)) height_.push_back({T / std::sqrt(2.0), h / (2 * a_)});  // tau = t sqrt(g / a), H = h / 2a
         }
-        const double z = dam_break_front<D>(p.fluid, c_.spacing, tank_.min[D - 1], D - 1);
+        const double z = front(p, across);
         if (!std::isfinite(z)) return;
         if (!front_.empty() && T <= front_.back().T) return;
         // The front is a particle centre; the fluid's edge lies half a spacing further on.
@@ -123,6 +127,24 @@ public:
     void state(A& a) { a(front_); a(height_); }
 
 private:
+    // The largest over the processes, where NaN (no particle there) is below any value.
+    static double highest(const AcrossProcesses<D>& across, double v) {
+        constexpr double none = -std::numeric_limits<double>::infinity();
+        const double m = across.max(std::isnan(v) ? none : v);
+        return m == none ? std::numeric_limits<double>::quiet_NaN() : m;
+    }
+
+    // Over several processes: each one's own front bounds the whole melt's from below, and
+    // only the particles near and beyond that bound travel (analysis/dam_break.hpp).
+    double front(const Particles<D>& p, const AcrossProcesses<D>& across) const {
+        const double floor = tank_.min[D - 1];
+        const double mine = dam_break_front<D>(p.fluid, c_.spacing, floor, D - 1);
+        if (!across.distributed()) return mine;
+        const double from = across.max(std::isnan(mine) ? -std::numeric_limits<double>::infinity() : mine);
+        const std::vector<double> near = across.concatenated(dam_break_front_neighbourhood<D>(p.fluid, c_.spacing, floor, from, D - 1));
+        return dam_break_front_of<D>(near, c_.spacing, floor, D - 1);
+    }
+
     const Case& c_;
     const WallBoxSpec& tank_;
     double a_, g_;
@@ -138,12 +160,12 @@ public:
         if (!(L_ > 0)) throw InputError(c.source_file + ": validation.gap must be > 0 for Poiseuille flow");
     }
 
-    void sample(double time, const Particles<D>& p) override {
+    void sample(double time, const Particles<D>& p, const AcrossProcesses<D>& across) override {
         const double t = time - c_.start_time;
         // The series solution is costly: compare a hundred times over the run.
         if (t <= 0 || t < next_) return;
         next_ = t + 0.01 * (c_.end_time - c_.start_time);
-        const double e = error_at(t, p), tau = c_.kinematic_viscosity() * t / (L_ * L_);
+        const double e = error_at(t, p, across), tau = c_.kinematic_viscosity() * t / (L_ * L_);
         // The early transient (nu t / L^2 < 0.01) is resolved by few particles; judge it from there on.
         if (tau >= 0.01) transient_max_ = std::max(transient_max_, e);
         for (std::size_t k = 0; k < std::size(milestones_); ++k)
@@ -168,12 +190,15 @@ public:
     }
 
 private:
-    double error_at(double t, const Particles<D>& p) const {
-        std::vector<double> y, u;
+    double error_at(double t, const Particles<D>& p, const AcrossProcesses<D>& across = AcrossProcesses<D>{}) const {
+        std::vector<double> profile;  // (height above the wall, velocity along the flow) of each particle
         for (std::size_t i = 0; i < p.fluid.size(); ++i) {
-            y.push_back(vector_at<D>(p.fluid, "position", i)[1] - tank_.min[1]);
-            u.push_back(vector_at<D>(p.fluid, "velocity", i)[0]);
+            profile.push_back(vector_at<D>(p.fluid, "position", i)[1] - tank_.min[1]);
+            profile.push_back(vector_at<D>(p.fluid, "velocity", i)[0]);
         }
+        profile = across.concatenated(std::move(profile));
+        std::vector<double> y, u;
+        for (std::size_t k = 0; k < profile.size(); k += 2) { y.push_back(profile[k]); u.push_back(profile[k + 1]); }
         return profile_l2_error(y, u, t, L_, c_.kinematic_viscosity(), c_.gravity[0]);
     }
 

@@ -4,20 +4,43 @@
 // travel in the checkpoint, so a validation run can be resumed.
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "sphcast/case/case.hpp"
 #include "sphcast/core/archive.hpp"
 #include "sphcast/core/particles.hpp"
+#include "sphcast/solver/distribution.hpp"
 
 namespace sphcast {
+
+// What a sample reads across the processes of a distributed run, each holding its own
+// particles: a few reductions and short lists instead of every particle gathered on one
+// process. On one process, its own values.
+template <int D>
+class AcrossProcesses {
+public:
+    explicit AcrossProcesses(const Distribution<D>* dist = nullptr) : dist_(dist) {}
+    bool distributed() const { return dist_ != nullptr; }
+    double max(double v) const { return dist_ ? dist_->max(v) : v; }
+    double sum(double v) const { return dist_ ? dist_->sum(v) : v; }
+    // Every process's values, in process order.
+    std::vector<double> concatenated(std::vector<double> v) const {
+        return dist_ ? dist_->concatenated(std::span<const double>(v)) : v;
+    }
+
+private:
+    const Distribution<D>* dist_;
+};
 
 template <int D>
 class ValidationProbe {
 public:
     virtual ~ValidationProbe() = default;
-    virtual void sample(double time, const Particles<D>& p) = 0;
+    // Collective in a distributed run: every process samples its own particles, and every
+    // process keeps the same samples.
+    virtual void sample(double time, const Particles<D>& p, const AcrossProcesses<D>& across) = 0;
     virtual void finish(double time, const Particles<D>& p, std::map<std::string, double>& figures) = 0;
     // Its samples in a checkpoint; each probe lists them once, in state().
     virtual void archive(Saver& a) = 0;

@@ -56,6 +56,9 @@ public:
     virtual void sum_in_place(std::vector<std::int64_t>& v) const = 0;
     // Collective: each element of v, the least over the processes, on every process.
     virtual void min_in_place(std::span<double> v) const = 0;
+    // Collective: every process's values, one after the other in process order, on every
+    // process (what a few particles tell a validation probe, without gathering them all).
+    virtual std::vector<double> concatenated(std::span<const double> v) const = 0;
 };
 
 }  // namespace sphcast
