@@ -8,6 +8,10 @@
 
 namespace sphcast {
 
+// eta^2 = 0.01 h^2, which keeps the pair factors of Laplacians (Brookshaw 1985) and of density
+// diffusion finite as r_ij -> 0.
+inline real laplacian_eta2(real h) { return real(0.01) * h * h; }
+
 template <int D, class R>
 struct Pair {
     std::size_t i = 0;  // the target particle, in its group
@@ -21,7 +25,7 @@ struct Pair {
     Vec<D, R> grad_w() const { return x_ij * dw; }
 
     // x_ij . grad_i W_ij / (r_ij^2 + eta2), the pair factor of Brookshaw's (1985) SPH Laplacian,
-    // nabla^2 A_i ~ 2 sum_j V_j (A_i - A_j) F_ij; eta2 (0.01 h^2) keeps it finite as r_ij -> 0.
+    // nabla^2 A_i ~ 2 sum_j V_j (A_i - A_j) F_ij; eta2 from laplacian_eta2.
     R laplacian_factor(real eta2) const { return r2 * dw / (r2 + eta2); }
 
     // The neighbours' value of a source field (a ScalarRef, VectorRef or TensorRef).

@@ -29,7 +29,7 @@ struct DensityDiffusion {
         const R rho_j = p.of(j.density);
         R difference = s.rho_i - rho_j;
         if constexpr (Hydrostatic) difference -= (eos.rho0 / (eos.c0 * eos.c0)) * dot(broadcast<R>(gravity), p.x_ij);
-        const R flux = (2 * delta * h * c0) * difference * p.r2 * p.dw / (p.r2 + real(0.01) * h * h) * (p.of(j.mass) / rho_j);
+        const R flux = (2 * delta * h * c0) * difference * p.r2 * p.dw / (p.r2 + laplacian_eta2(h)) * (p.of(j.mass) / rho_j);
         add_where(p.near, s.density_rate, flux);
     }
 };

@@ -26,7 +26,7 @@ public:
         : t_(c.thermal), kernel_(real(c.h)), rest_density_(c.rest_density),
           melt_enthalpy0_(t_.melt.enthalpy(t_.pour_temperature)), mushy_{c.viscosity, c.thermal.rigid_fraction},
           h_(c.h), dp_(c.spacing), viscous_factor_(c.time_step.viscous) {
-        const real eta2 = real(0.01 * c.h * c.h);
+        const real eta2 = laplacian_eta2(real(c.h));
         melt_melt_ = {HeatConduction::pair_conductivity(t_.melt_conductivity, t_.melt_conductivity), eta2};
         if (t_.conducting_die()) {
             melt_die_ = {HeatConduction::pair_conductivity(t_.melt_conductivity, t_.die_conductivity), eta2};

@@ -129,7 +129,7 @@ public:
         const ParticleShifting shifting{real(c.shifting.anti_clumping), 1 / kernel_.value(real(c.spacing))};
         const WallRepulsion walls{c.lj};
         const InletRepulsion control{c.lj};
-        const LaminarViscosity<false> laminar{real(c.viscosity), real(0.01 * c.h * c.h)};
+        const LaminarViscosity<false> laminar{real(c.viscosity), laplacian_eta2(real(c.h))};
         const LaminarViscosity<true> laminar_own{laminar.mu, laminar.eta2};
         // 0: the strain rate for Eq. 6; 1: Morris' term; 2: Morris' term with each melt
         // particle's viscosity (heat transfer declares it, solver/heat_transfer.cpp).
@@ -161,17 +161,18 @@ public:
             };
         }, c.artificial_viscosity, c.xsph_epsilon > 0, c.shifting.enabled);
         }, flux);
-        with_flags([&](auto use_wall_pressure, auto use_no_slip, auto use_shifting) {
+        }, viscous_kind_);
+        // The walls shear with the strain rate or with Morris' term at the melt's viscosity as poured.
+        with_flags([&](auto use_wall_pressure, auto use_no_slip, auto use_shifting, auto use_strain) {
             constexpr bool pushes = decltype(use_wall_pressure)::value, shears = decltype(use_no_slip)::value;
-            constexpr bool strain = decltype(viscous_choice)::value == 0;
+            constexpr bool strain = decltype(use_strain)::value;
             from_wall_ = [=, this](FluidSums<Pack>& s, std::size_t i, const Vec<D>& x) {
                 gather(s, i, x, kernel_, source(nb_->wall, wall_, false), walls,
                        term_if<pushes>(ContinuityAgainstWalls{}), term_if<pushes>(PressureGradient{}),
                        term_if<shears && strain>(StrainRate{}), term_if<shears && !strain>(laminar),
                        term_if<decltype(use_shifting)::value>(shifting));
             };
-        }, c.wall_pressure, c.no_slip, c.shifting.enabled);
-        }, viscous_kind_);
+        }, c.wall_pressure, c.no_slip, c.shifting.enabled, viscous_kind_ == 0);
     }
 
     void declare_fields(Particles<D>& p) const override {
