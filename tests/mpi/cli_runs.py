@@ -150,16 +150,23 @@ with tempfile.TemporaryDirectory() as tmp:
         figures = [k for k in one if k.startswith(prefix)]
         if len(figures) < 2:
             failures.append(f"{name} reported only {figures}")
-        # The particles are bit-identical; a figure that sums over them (a fit) meets them in id
-        # order on process 0 and in cell order on one process, so it may differ in the last bits.
+        # The particles are bit-identical; a figure that sums over them (the tank's fit) meets
+        # them in process order and in cell order on one process, so it may differ in the last
+        # bits. The dam break's front and height are maxima: exact.
+        exact = prefix == "dam_break_"
         for k in figures:
-            if two.get(k) is None or abs(two[k] - one[k]) > 1e-9 * max(1.0, abs(one[k])):
+            if two.get(k) is None or abs(two[k] - one[k]) > (0 if exact else 1e-9 * max(1.0, abs(one[k]))):
                 failures.append(f"{name} on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
-        print(f"{name} on 2 processes: " + ", ".join(f"{k} {two.get(k):.6g}" for k in figures[:4]) + ": as on one process (1e-9)")
+        # The probes sample every step through reductions: only the snapshots and the summary gather.
+        snapshots = len(list((tmp / f"{name}2" / "particles").glob("*.vtu")))
+        if two.get("gathers") != snapshots + 1:
+            failures.append(f"{name} on 2 processes: {two.get('gathers')} gathers for {snapshots} snapshots and the summary")
+        print(f"{name} on 2 processes: " + ", ".join(f"{k} {two.get(k):.6g}" for k in figures[:4]) +
+              f": as on one process ({'exactly' if exact else '1e-9'}), {two.get('gathers')} gathers")
 
     # A periodic case (the Poiseuille channel, periodic along x): series.csv on 2 processes is
-    # one process's, the profile's errors too (to 1e-9: they sum over the particles in id order
-    # on process 0, in cell order on one process).
+    # one process's, the profile's errors too (to 1e-9: they sum over the particles in process
+    # order, in cell order on one process).
     flow = [str(source / "cases" / "poiseuille_2d.yaml"), "--set", "time.end=0.1", "--threads", "1", "--overwrite"]
     for n in (1, 2):
         run(n if n > 1 else 0, ["run"] + flow[:1] + ["--out", str(tmp / f"poiseuille{n}")] + flow[1:])
