@@ -273,5 +273,49 @@ TEST(BoxSetup, TouchingAndOverlappingFluidBoxesFillTheirUnionOnce) {
     EXPECT_NEAR(closest, 0.004, 1e-6);
 }
 
+// Wall boxes that share a face place its walls once. Two tanks joined through an open face make
+// the walls of the one tank round both (the same particles, same count); joined by a closed
+// face, one wall between them: in either case no two wall particles closer than a spacing
+// (before, the shared face's nodes came twice, at one point).
+TEST(BoxSetup, WallBoxesSharingAFacePlaceItsWallsOnce) {
+    auto setup = [](const std::string& boxes) {
+        return build_box_setup<2>(read_case_text("dimension: 2\n"
+                                                 "particles: {spacing: 0.004}\n"
+                                                 "fluid: {max_velocity: 2.0}\n"
+                                                 "time: {end: 0.1, output_interval: 0.1}\n"
+                                                 "geometry:\n"
+                                                 "  fluid_boxes:\n"
+                                                 "    - {min: [0.01, 0.01], max: [0.03, 0.03]}\n"
+                                                 "  wall_boxes:\n" + boxes,
+                                                 "tanks.yaml"));
+    };
+    auto closest = [](const ParticleGroup& w) {
+        double d = 1e9;
+        for (std::size_t i = 0; i < w.size(); ++i)
+            for (std::size_t j = i + 1; j < w.size(); ++j)
+                d = std::min(d, double(norm(vector_at<2>(w, "position", i) - vector_at<2>(w, "position", j))));
+        return d;
+    };
+    const auto joined = setup("    - {min: [0, 0], max: [0.04, 0.04], open: ['+x', '+y']}\n"
+                              "    - {min: [0.04, 0], max: [0.08, 0.04], open: ['-x', '+y']}\n");
+    const auto whole = setup("    - {min: [0, 0], max: [0.08, 0.04], open: ['+y']}\n");
+    const ParticleGroup &a = joined.particles.wall, &b = whole.particles.wall;
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_NEAR(closest(a), 0.004, 1e-6);
+    auto sorted = [](const ParticleGroup& w) {
+        std::vector<std::array<long, 2>> x;
+        for (std::size_t i = 0; i < w.size(); ++i) {
+            const Vec<2> p = vector_at<2>(w, "position", i);
+            x.push_back({std::lround(p[0] / 1e-4), std::lround(p[1] / 1e-4)});
+        }
+        std::sort(x.begin(), x.end());
+        return x;
+    };
+    EXPECT_EQ(sorted(a), sorted(b));
+    const auto apart = setup("    - {min: [0, 0], max: [0.04, 0.04], open: ['+y']}\n"
+                             "    - {min: [0.04, 0], max: [0.08, 0.04], open: ['+y']}\n");
+    EXPECT_NEAR(closest(apart.particles.wall), 0.004, 1e-6);
+}
+
 }  // namespace
 }  // namespace sphcast

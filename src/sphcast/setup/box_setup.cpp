@@ -60,6 +60,56 @@ void for_each_index(const std::array<int, D>& lo, const std::array<int, D>& hi, 
     }
 }
 
+// The particles of one group placed so far, hashed by cells of one spacing, to keep boxes (and
+// wall planes) that touch or overlap from putting two particles in one place: a fluid pair
+// never separates (the kernel's gradient vanishes at r = 0), and a shared face or wall would
+// count its mass twice.
+template <int D>
+class PlacedParticles {
+public:
+    explicit PlacedParticles(double dp) : dp_(dp) {}
+    // Whether x lies half a spacing or more from every particle an earlier box placed; if so,
+    // it counts against the boxes after this one.
+    bool claim(const Vec<D>& x) {
+        if (taken(x)) return false;
+        pending_.push_back(x);
+        return true;
+    }
+    // The box is done (its own nodes never exclude each other).
+    void next_box() {
+        for (const Vec<D>& x : pending_) cells_[key(cell(x))].push_back(x);
+        pending_.clear();
+    }
+
+private:
+    // Whether a particle placed earlier lies within half a spacing of x.
+    bool taken(const Vec<D>& x) const {
+        const auto home = cell(x);
+        for (int k = 0; k < (D == 2 ? 9 : 27); ++k) {
+            auto c = home;
+            for (int a = 0, r = k; a < D; ++a, r /= 3) c[a] += r % 3 - 1;
+            const auto it = cells_.find(key(c));
+            if (it == cells_.end()) continue;
+            for (const Vec<D>& y : it->second)
+                if (norm2(y - x) < real(0.25 * dp_ * dp_)) return true;
+        }
+        return false;
+    }
+    std::array<std::int64_t, D> cell(const Vec<D>& x) const {
+        std::array<std::int64_t, D> c{};
+        for (int a = 0; a < D; ++a) c[a] = std::int64_t(std::floor(double(x[a]) / dp_));
+        return c;
+    }
+    static std::uint64_t key(const std::array<std::int64_t, D>& c) {
+        std::uint64_t k = 0;
+        for (int a = 0; a < D; ++a) k = k * 0x9E3779B97F4A7C15ull + std::uint64_t(c[a]);
+        return k;
+    }
+    double dp_;
+    std::unordered_map<std::uint64_t, std::vector<Vec<D>>> cells_;
+    std::vector<Vec<D>> pending_;
+};
+
 // The lattice index range [lo, hi] of a wall box along each axis: the box's own nodes and, behind
 // each closed face, rows - 1 more.
 template <int D>
@@ -108,8 +158,10 @@ ParticleEstimate box_particle_estimate(const Case& c, int rows, ParticleBytes pe
     return e;
 }
 
+// placed: the walls earlier boxes and planes placed (null with a single one); nodes within
+// half a spacing of them are left out.
 template <int D>
-void add_wall_box(Particles<D>& p, const WallBoxSpec& box, const Case& c, int rows, real mass) {
+void add_wall_box(Particles<D>& p, const WallBoxSpec& box, const Case& c, int rows, real mass, PlacedParticles<D>* placed) {
     std::array<AxisLattice, D> lat;
     std::array<int, D> lo{}, hi{};
     wall_box_lattice<D>(box, c, rows, lat, lo, hi);
@@ -131,13 +183,16 @@ void add_wall_box(Particles<D>& p, const WallBoxSpec& box, const Case& c, int ro
             depth2 += std::pow(beyond * lat[a].step, 2);
         }
         if (!wall) return;
+        const Vec<D> x = lattice_point<D>(lat, k);
+        if (placed && !placed->claim(x)) return;
         const Vec<D> dir = depth2 > 0 ? behind_dir : face_dir;
-        add_wall_particle<D>(p, lattice_point<D>(lat, k), mass, real(c.density), dir * (1 / norm(dir)), real(std::sqrt(depth2)));
+        add_wall_particle<D>(p, x, mass, real(c.density), dir * (1 / norm(dir)), real(std::sqrt(depth2)));
     });
+    if (placed) placed->next_box();
 }
 
 template <int D>
-void add_wall_plane(Particles<D>& p, const WallPlaneSpec& plane, const Case& c, int rows, real mass) {
+void add_wall_plane(Particles<D>& p, const WallPlaneSpec& plane, const Case& c, int rows, real mass, PlacedParticles<D>* placed) {
     const Vec<D> normal = Vec<D>::unit(plane.axis) * real(plane.fluid_side);
     std::array<AxisLattice, D> lat;
     std::array<int, D> lo{}, hi{};
@@ -151,51 +206,17 @@ void add_wall_plane(Particles<D>& p, const WallPlaneSpec& plane, const Case& c, 
         hi[a] = c.periodic[a] ? lat[a].n - 1 : lat[a].n;
     }
     for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
-        add_wall_particle<D>(p, lattice_point<D>(lat, k), mass, real(c.density), normal, real(k[plane.axis] * c.spacing));
+        const Vec<D> x = lattice_point<D>(lat, k);
+        if (placed && !placed->claim(x)) return;
+        add_wall_particle<D>(p, x, mass, real(c.density), normal, real(k[plane.axis] * c.spacing));
     });
+    if (placed) placed->next_box();
 }
-
-// The fluid placed so far, hashed by cells of one spacing, to keep boxes that touch or overlap
-// from putting two particles in one place: such a pair never separates (the kernel's gradient
-// vanishes at r = 0), and the shared face would count its mass twice.
-template <int D>
-class PlacedFluid {
-public:
-    explicit PlacedFluid(double dp) : dp_(dp) {}
-    // Whether a particle placed earlier lies within half a spacing of x.
-    bool taken(const Vec<D>& x) const {
-        const auto home = cell(x);
-        for (int k = 0; k < (D == 2 ? 9 : 27); ++k) {
-            auto c = home;
-            for (int a = 0, r = k; a < D; ++a, r /= 3) c[a] += r % 3 - 1;
-            const auto it = cells_.find(key(c));
-            if (it == cells_.end()) continue;
-            for (const Vec<D>& y : it->second)
-                if (norm2(y - x) < real(0.25 * dp_ * dp_)) return true;
-        }
-        return false;
-    }
-    void add(const Vec<D>& x) { cells_[key(cell(x))].push_back(x); }
-
-private:
-    std::array<std::int64_t, D> cell(const Vec<D>& x) const {
-        std::array<std::int64_t, D> c{};
-        for (int a = 0; a < D; ++a) c[a] = std::int64_t(std::floor(double(x[a]) / dp_));
-        return c;
-    }
-    static std::uint64_t key(const std::array<std::int64_t, D>& c) {
-        std::uint64_t k = 0;
-        for (int a = 0; a < D; ++a) k = k * 0x9E3779B97F4A7C15ull + std::uint64_t(c[a]);
-        return k;
-    }
-    double dp_;
-    std::unordered_map<std::uint64_t, std::vector<Vec<D>>> cells_;
-};
 
 // A box's lattice nodes, less those within half a spacing of fluid an earlier box placed
 // (placed: null with a single box).
 template <int D>
-void add_fluid_box(Particles<D>& p, const FluidBoxSpec& box, const Case& c, real mass, PlacedFluid<D>* placed) {
+void add_fluid_box(Particles<D>& p, const FluidBoxSpec& box, const Case& c, real mass, PlacedParticles<D>* placed) {
     std::array<AxisLattice, D> lat;
     std::array<int, D> lo{}, hi{};
     for (int a = 0; a < D; ++a) {
@@ -203,15 +224,12 @@ void add_fluid_box(Particles<D>& p, const FluidBoxSpec& box, const Case& c, real
         hi[a] = c.periodic[a] ? lat[a].n - 1 : lat[a].n;
     }
     const Vec<D> v = to_vec<D>(box.velocity);
-    std::vector<Vec<D>> mine;
     for_each_index<D>(lo, hi, [&](const std::array<int, D>& k) {
         const Vec<D> x = lattice_point<D>(lat, k);
-        if (placed && placed->taken(x)) return;
+        if (placed && !placed->claim(x)) return;
         add_fluid_particle<D>(p, x, v, mass, real(c.density));
-        if (placed) mine.push_back(x);
     });
-    if (placed)
-        for (const Vec<D>& x : mine) placed->add(x);
+    if (placed) placed->next_box();
 }
 
 // Removes fluid particles that sit within 3/4 dp of a wall particle. The walls' grid has the
@@ -300,9 +318,12 @@ Setup<D> build_box_setup(const Case& c) {
     check_fits_in_memory(e, c.spacing, D, c.source_file, "the case");
     p.wall.reserve(std::size_t(e.wall));
     p.fluid.reserve(std::size_t(e.fluid));
-    for (const auto& box : c.wall_boxes) add_wall_box(p, box, c, rows, mass);
-    for (const auto& plane : c.wall_planes) add_wall_plane(p, plane, c, rows, mass);
-    std::optional<PlacedFluid<D>> placed;
+    std::optional<PlacedParticles<D>> walls;
+    if (c.wall_boxes.size() + c.wall_planes.size() > 1) walls.emplace(c.spacing);
+    for (const auto& box : c.wall_boxes) add_wall_box(p, box, c, rows, mass, walls ? &*walls : nullptr);
+    for (const auto& plane : c.wall_planes) add_wall_plane(p, plane, c, rows, mass, walls ? &*walls : nullptr);
+    walls.reset();
+    std::optional<PlacedParticles<D>> placed;
     if (c.fluid_boxes.size() > 1) placed.emplace(c.spacing);
     for (const auto& box : c.fluid_boxes) add_fluid_box(p, box, c, mass, placed ? &*placed : nullptr);
     drop_fluid_on_walls(p, c, s.domain);
