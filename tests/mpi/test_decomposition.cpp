@@ -13,6 +13,7 @@
 
 #include "sphcast/case/reader.hpp"
 #include "sphcast/distributed/decomposition.hpp"
+#include "sphcast/run/processes.hpp"
 #include "sphcast/setup/box_setup.hpp"
 #include "sphcast/setup/case_setup.hpp"
 #include "sphcast/setup/inlet_setup.hpp"
@@ -80,22 +81,18 @@ struct Comparison {
     std::size_t steps_with_other_count = 0;  // steps after which the processes' melt did not add up
 };
 
-enum class SetUp { box, box_with_inlet, die };
+// Where the distributed run's set-up is made: on process 0 alone, which sends each process
+// its particles (as `sphcast run` does), or whole on every process (as a resumed run is).
+enum class SetUp { on_process_0, on_every_process };
 
 // Runs the case serially and decomposed for `steps` steps; on rank 0, how they compare.
 template <int D>
-Comparison compare(const Case& c, int steps, SetUp how, DecompositionFigures* figures = nullptr) {
+Comparison compare(const Case& c, int steps, SetUp how = SetUp::on_process_0, DecompositionFigures* figures = nullptr) {
     auto build = [&](bool distributed) {
         std::unique_ptr<Distribution<D>> dist;
         if (distributed) dist = std::make_unique<Decomposition<D>>(MPI_COMM_WORLD);
-        if (how == SetUp::die) {
-            CaseSetup<D> s = build_case_setup<D>(c);
-            return Simulation<D>(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet), {}, std::move(dist));
-        }
-        sphcast::Setup<D> setup = build_box_setup<D>(c);
-        std::optional<Inlet<D>> inlet;
-        if (how == SetUp::box_with_inlet) inlet = place_inlet<D>(c, inlet_shape_of<D>(c), setup.particles);
-        return Simulation<D>(solver_config_of(c), std::move(setup.particles), setup.domain, std::move(inlet), {}, std::move(dist));
+        CaseSetup<D> s = distributed && how == SetUp::on_process_0 ? set_up_case<D>(c, dist.get()) : build_case_setup<D>(c);
+        return Simulation<D>(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet), {}, std::move(dist));
     };
     Simulation<D> serial = build(false), split = build(true);
     Comparison r;
@@ -154,10 +151,48 @@ geometry:
 TEST(Decomposition, DamBreak2dIsBitIdenticalToOneProcess) {
     const Case c = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
     DecompositionFigures fig;
-    const Comparison r = compare<2>(c, 70, SetUp::box, &fig);
+    const Comparison r = compare<2>(c, 70, SetUp::on_process_0, &fig);
     if (rank() != 0) return;
     expect_same(r, 500u);
     if (processes() > 1) { EXPECT_GT(fig.halo_max, 0u); }
+}
+
+// The same from a set-up made whole on every process (a resumed run's: each loads the whole
+// checkpoint and keeps its part).
+TEST(Decomposition, DamBreak2dSetUpOnEveryProcessIsBitIdenticalToOneProcess) {
+    const Case c = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
+    const Comparison r = compare<2>(c, 70, SetUp::on_every_process);
+    if (rank() != 0) return;
+    expect_same(r, 500u);
+}
+
+// The set-up of `sphcast run` under mpirun: process 0 alone makes the particles (the other
+// processes none, and the inlet set with process 0's ids); after the decomposition's start each
+// process holds its part, and together they hold the whole set-up once.
+TEST(Decomposition, SetUpOnProcessZeroReachesEveryProcessOnce) {
+    const Case c = read_case(root("cases/s_channel_2d.yaml"), {"particles.spacing=0.002"});
+    const CaseSetup<2> whole = build_case_setup<2>(c);
+    auto dist = std::make_unique<Decomposition<2>>(MPI_COMM_WORLD);
+    const Decomposition<2>* d = dist.get();
+    CaseSetup<2> s = set_up_case<2>(c, d);
+    if (rank() != 0) {
+        EXPECT_EQ(s.particles.wall.size(), 0u);
+        EXPECT_EQ(s.particles.fluid.size(), 0u);
+    }
+    ASSERT_TRUE(s.inlet.has_value());
+    EXPECT_EQ(s.inlet->first_id(), whole.inlet->first_id());
+    EXPECT_EQ(s.particles.next_id, whole.particles.next_id);
+    ASSERT_EQ(s.particles.inlet.size(), whole.particles.inlet.size());
+    for (std::size_t i = 0; i < whole.particles.inlet.size(); ++i)
+        EXPECT_EQ(integer_field<std::uint32_t>(s.particles.inlet, "id")[i], integer_field<std::uint32_t>(whole.particles.inlet, "id")[i]);
+    Simulation<2> sim(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet), {}, std::move(dist));
+    const Particles<2>& p = sim.particles();
+    const std::uint8_t* halo = integer_field<std::uint8_t>(p.wall, "halo");
+    std::size_t owned_walls = 0;
+    for (std::size_t i = 0; i < p.wall.size(); ++i) owned_walls += halo[i] == 0;
+    EXPECT_EQ(d->sum(double(owned_walls)), double(whole.particles.wall.size()));
+    EXPECT_EQ(d->sum(double(p.fluid.size())), double(whole.particles.fluid.size()));
+    if (processes() > 1) { EXPECT_LT(double(owned_walls), 0.75 * double(whole.particles.wall.size())); }
 }
 
 // The same on the modern preset with Morris' viscous term, which rides in the first pass (no
@@ -165,7 +200,7 @@ TEST(Decomposition, DamBreak2dIsBitIdenticalToOneProcess) {
 TEST(Decomposition, DamBreak2dMorrisViscosityIsBitIdenticalToOneProcess) {
     const Case c = read_case(root("cases/dam_break_2d.yaml"),
                              {"particles.spacing=0.0028575", "numerics.scheme=modern", "numerics.viscous_form=morris"});
-    const Comparison r = compare<2>(c, 70, SetUp::box);
+    const Comparison r = compare<2>(c, 70);
     if (rank() != 0) return;
     expect_same(r, 500u);
 }
@@ -173,7 +208,7 @@ TEST(Decomposition, DamBreak2dMorrisViscosityIsBitIdenticalToOneProcess) {
 // The 3D hydrostatic tank (H / dp = 10) for 40 steps: walls on five faces, no-slip, MLS.
 TEST(Decomposition, Hydrostatic3dIsBitIdenticalToOneProcess) {
     const Case c = read_case(root("cases/hydrostatic_3d.yaml"), {"particles.spacing=0.005"});
-    const Comparison r = compare<3>(c, 40, SetUp::box);
+    const Comparison r = compare<3>(c, 40);
     if (rank() != 0) return;
     expect_same(r, 500u);
 }
@@ -195,7 +230,7 @@ geometry:
     - {min: [0.012, -0.01], max: [0.1, 0.02]}
 inlet: {shape: segment, centre: [0, 0.005], normal: [1, 0], width: 0.0095, velocity: 3.0}
 )", "channel.yaml");
-    const Comparison r = compare<2>(c, 400, SetUp::box_with_inlet);
+    const Comparison r = compare<2>(c, 400);
     if (rank() != 0) return;
     expect_same(r, 200u);
 }
@@ -204,7 +239,7 @@ inlet: {shape: segment, centre: [0, 0.005], normal: [1, 0], width: 0.0095, veloc
 // melt count adds up after every step, ids stay unique, the state is bit-identical.
 TEST(Decomposition, SChannelConservesParticlesAndIsBitIdentical) {
     const Case c = read_case(root("cases/s_channel_2d.yaml"), {"particles.spacing=0.002"});
-    const Comparison r = compare<2>(c, 2500, SetUp::die);
+    const Comparison r = compare<2>(c, 2500);
     if (rank() != 0) return;
     expect_same(r, 300u);
 }
@@ -214,7 +249,7 @@ TEST(Decomposition, SChannelConservesParticlesAndIsBitIdentical) {
 // ghosts reach across the wrap; the state is bit-identical to one process's.
 TEST(Decomposition, PeriodicChannelIsBitIdenticalToOneProcess) {
     const Case c = periodic_channel();
-    const Comparison r = compare<2>(c, 400, SetUp::box);
+    const Comparison r = compare<2>(c, 400);
     if (rank() != 0) return;
     expect_same(r, 900u);
 }

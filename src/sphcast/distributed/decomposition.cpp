@@ -314,6 +314,49 @@ void Decomposition<D>::keep_owned(ParticleGroup& g) {
     g.erase_flagged(other);
 }
 
+// From process 0, which set up the whole case, to each process the particles in its box: one
+// process at a time, so that beside the whole set process 0 holds one process's share.
+template <int D>
+void Decomposition<D>::scatter_from_root(ParticleGroup& g) {
+    const std::vector<Column*> cols = kept_columns(g);
+    const std::size_t rec = record_bytes(cols);
+    Timed t{comm_seconds_};
+    Bytes bytes;
+    if (rank_ != 0) {
+        unsigned long long n = 0;
+        MPI_Recv(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, 13, comm_, MPI_STATUS_IGNORE);
+        if (n == 0) return;
+        bytes.grow(std::size_t(n) * rec);
+        MPI_Recv(bytes.data(), mpi_count(bytes.size()), MPI_BYTE, 0, 13, comm_, MPI_STATUS_IGNORE);
+        const std::size_t first = g.size();
+        g.append(std::size_t(n));
+        unpack(kept_columns(g), std::size_t(n), [first](std::size_t k) { return first + k; }, bytes.data());
+        return;
+    }
+    const VectorRef<D> x = vector_field<D>(g, "position");
+    std::vector<std::vector<std::uint32_t>> to(static_cast<std::size_t>(size_));
+    std::vector<char>& other = flags_;
+    other.assign(g.size(), 0);
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        const int q = owner(x[i]);
+        to[std::size_t(q)].push_back(std::uint32_t(i));
+        other[i] = q != 0;
+    }
+    for (int q = 1; q < size_; ++q) {
+        const auto& mine = to[std::size_t(q)];
+        unsigned long long n = mine.size();
+        MPI_Send(&n, 1, MPI_UNSIGNED_LONG_LONG, q, 13, comm_);
+        if (n == 0) continue;
+        bytes.clear();
+        pack(cols, mine, bytes);
+        MPI_Send(bytes.data(), mpi_count(bytes.size()), MPI_BYTE, q, 13, comm_);
+        ++messages_;
+        bytes_sent_ += bytes.size();
+        std::vector<std::uint32_t>().swap(to[std::size_t(q)]);
+    }
+    g.erase_flagged(other);
+}
+
 template <int D>
 std::vector<std::pair<std::size_t, std::size_t>> Decomposition<D>::send_particles(
     ParticleGroup& g, const std::vector<std::vector<std::uint32_t>>& to) {
@@ -463,12 +506,21 @@ void Decomposition<D>::drop_ghosts(ParticleGroup& g, GroupHalo& h) {
 template <int D>
 void Decomposition<D>::start(Particles<D>& p, real support, const Domain<D>& domain) {
     domain_ = domain;
-    // Every process holds the whole set-up: the walls' lattice is the serial one.
-    wall_lattice_ = lattice_of(vector_field<D>(p.wall, "position"), p.wall.size());
-    const double total = double(p.fluid.size() + p.wall.size());
-    partition(p, true);
-    keep_owned(p.fluid);
-    keep_owned(p.wall);
+    const double here = double(p.fluid.size() + p.wall.size());
+    // The set-up on process 0 alone (run/processes.hpp), or the whole of it on every process.
+    const bool from_root = max(rank_ == 0 ? 0.0 : here) == 0;
+    const double total = from_root ? sum(here) : here;
+    if (from_root) {
+        wall_lattice_ = whole_lattice(p.wall);  // the serial one
+        partition(p, false);
+        scatter_from_root(p.fluid);
+        scatter_from_root(p.wall);
+    } else {
+        wall_lattice_ = lattice_of(vector_field<D>(p.wall, "position"), p.wall.size());
+        partition(p, true);
+        keep_owned(p.fluid);
+        keep_owned(p.wall);
+    }
     if (min(double(p.fluid.size() + p.wall.size())) == 0)
         throw InputError(std::to_string(size_) + " processes for " + std::to_string(std::size_t(total)) +
                          " particles leave a process with none: run on fewer processes (mpirun -np), or refine particles.spacing");
@@ -522,7 +574,11 @@ bool Decomposition<D>::exchange(Particles<D>& p, real support) {
 
 template <int D>
 CellLattice<D> Decomposition<D>::lattice(const ParticleGroup& g) const {
-    if (g.name() == "wall") return wall_lattice_;
+    return g.name() == "wall" ? wall_lattice_ : whole_lattice(g);
+}
+
+template <int D>
+CellLattice<D> Decomposition<D>::whole_lattice(const ParticleGroup& g) const {
     CellLattice<D> l;
     const CellLattice<D> own = lattice_of(vector_field<D>(g, "position"), g.size());
     float least[2 * D];  // the box's low corner and its high corner negated (exactly): one MIN

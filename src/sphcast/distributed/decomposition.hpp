@@ -120,6 +120,8 @@ private:
 
     void partition(const Particles<D>& p, bool all_on_every_process);
     void keep_owned(ParticleGroup& g);
+    void scatter_from_root(ParticleGroup& g);
+    CellLattice<D> whole_lattice(const ParticleGroup& g) const;  // collective: the box and count over the processes
     void migrate(ParticleGroup& g);
     void build_halo(ParticleGroup& g, GroupHalo& h, real support);
     void drop_ghosts(ParticleGroup& g, GroupHalo& h);

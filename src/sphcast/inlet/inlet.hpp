@@ -24,6 +24,8 @@ public:
     // Adds the control row and the virtual rows to the inlet group at their home positions,
     // upstream of the gate.
     void place(Particles<D>& p);
+    // The id of its first particle: the set's ids run on from it.
+    std::uint32_t first_id() const { return first_id_; }
 
     // Moves the inlet particles over [t, t + dt]; each time the control row has travelled one
     // row spacing, it is copied into a new fluid row and the inlet set steps back.

@@ -72,6 +72,22 @@ void abort_processes([[maybe_unused]] int code) {
 #endif
 }
 
+template <int D>
+CaseSetup<D> set_up_case(const Case& c, const Distribution<D>* dist) {
+    if (!dist) return build_case_setup<D>(c);
+    const bool root = is_root_process();
+    CaseSetup<D> s = build_case_setup<D>(c, root);
+    const Particles<D>& p = s.particles;
+    const double first = dist->max(root ? double(s.inlet ? s.inlet->first_id() : p.next_id) : 0.0);  // ids < 2^32: exact
+    if (!root) {
+        s.particles.next_id = std::uint32_t(first);
+        if (s.inlet) s.inlet->place(s.particles);
+    }
+    return s;
+}
+
+template CaseSetup<2> set_up_case<2>(const Case&, const Distribution<2>*);
+template CaseSetup<3> set_up_case<3>(const Case&, const Distribution<3>*);
 template std::unique_ptr<Distribution<2>> make_distribution<2>(const Case&);
 template std::unique_ptr<Distribution<3>> make_distribution<3>(const Case&);
 

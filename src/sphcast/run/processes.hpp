@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "sphcast/case/case.hpp"
+#include "sphcast/setup/case_setup.hpp"
 #include "sphcast/solver/distribution.hpp"
 
 namespace sphcast {
@@ -29,5 +30,12 @@ void abort_processes(int code);
 // A decomposition over the processes, or null on one.
 template <int D>
 std::unique_ptr<Distribution<D>> make_distribution(const Case& c);
+
+// The case's set-up. Distributed (collective): process 0 alone makes the particles, which its
+// decomposition's start sends to the processes that own their places, so that no other process
+// holds the whole case; every process reads the geometry (cavity, gate) and places the inlet
+// set, with the ids process 0 gives it.
+template <int D>
+CaseSetup<D> set_up_case(const Case& c, const Distribution<D>* dist);
 
 }  // namespace sphcast

@@ -1,6 +1,7 @@
 #include "sphcast/run/run_guard.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -25,7 +26,7 @@ bool finite_vec(const Vec<D>& v) {
 }  // namespace
 
 template <int D>
-RunGuard<D>::RunGuard(const Case& c, const Particles<D>& setup, GuardLimits limits)
+RunGuard<D>::RunGuard(const Case& c, const Particles<D>& setup, const Distribution<D>* across, GuardLimits limits)
     : limits_(limits), min_dt_(limits.min_dt_ratio * c.cfl_factor * c.h() / c.c0()) {
     for (int a = 0; a < D; ++a) { lo_[a] = std::numeric_limits<double>::max(); hi_[a] = -lo_[a]; }
     auto include = [&](const auto& x) {
@@ -35,6 +36,12 @@ RunGuard<D>::RunGuard(const Case& c, const Particles<D>& setup, GuardLimits limi
         for (std::size_t i = 0; i < g.size(); ++i) include(vector_at<D>(g, "position", i));
     });
     for (const BoxSpec& box : c.outlets) { include(box.min); include(box.max); }
+    if (across) {
+        std::array<double, 2 * D> least;  // the low corner and the high one negated: one MIN
+        for (int a = 0; a < D; ++a) { least[a] = lo_[a]; least[D + a] = -hi_[a]; }
+        across->min_in_place(least);
+        for (int a = 0; a < D; ++a) { lo_[a] = least[a]; hi_[a] = -least[D + a]; }
+    }
     double extent = 0;
     for (int a = 0; a < D; ++a) extent = std::max(extent, hi_[a] - lo_[a]);
     const double margin = 0.5 * extent + 10 * c.spacing;

@@ -24,8 +24,9 @@ struct GuardLimits {
 template <int D>
 class RunGuard {
 public:
-    // The domain box is taken from the set-up particles (before any step).
-    RunGuard(const Case& c, const Particles<D>& setup, GuardLimits limits = {});
+    // The domain box is taken from the set-up particles (before any step); across: those of
+    // every process (collective), in a distributed run whose set-up is on process 0.
+    RunGuard(const Case& c, const Particles<D>& setup, const Distribution<D>* across = nullptr, GuardLimits limits = {});
 
     // Throws RunError if the state after the latest step is unhealthy.
     void check(const Simulation<D>& sim);

@@ -79,11 +79,12 @@ public:
     CaseRun(const Case& c, const RunOptions& o, bool resume = false) : c_(c), o_(o), resume_(resume) {}
 
     RunReport run() {
-        CaseSetup<D> setup = build_case_setup<D>(c_);
+        std::unique_ptr<Distribution<D>> distribution = make_distribution<D>(c_);
+        CaseSetup<D> setup = set_up_case<D>(c_, distribution.get());
         cavity_ = std::move(setup.cavity);
         if (cavity_ && c_.fill.enabled)
             fill_.emplace(c_, *cavity_, setup.inlet ? std::optional(setup.inlet->shape().centre) : std::nullopt);
-        RunGuard<D> guard(c_, setup.particles);
+        RunGuard<D> guard(c_, setup.particles, distribution.get());
         Models<D> models;
         if (!c_.probes.empty()) {
             std::vector<Vec<D>> points;
@@ -96,7 +97,7 @@ public:
             models.push_back(probes_);
         }
         Simulation<D> sim(solver_config_of(c_), std::move(setup.particles), setup.domain, std::move(setup.inlet), models,
-                          make_distribution<D>(c_));
+                          std::move(distribution));
         dist_ = sim.distribution();
         probe_ = make_validation_probe<D>(c_);
         RunOutputs<D> outputs(c_, o_.out_dir, o_.write_files && is_root_process(), cavity_);

@@ -309,10 +309,11 @@ Domain<D> domain_of(const Case& c) {
 }
 
 template <int D>
-Setup<D> build_box_setup(const Case& c) {
+Setup<D> build_box_setup(const Case& c, bool particles) {
     const real mass = real(c.density * std::pow(c.spacing, D));
     const int rows = die_wall_layer_count(c);
     Setup<D> s{make_particles<D>(solver_config_of(c)), domain_of<D>(c)};
+    if (!particles) return s;
     Particles<D>& p = s.particles;
     const ParticleEstimate e = box_particle_estimate<D>(c, rows, bytes_per_particle(p));
     check_fits_in_memory(e, c.spacing, D, c.source_file, "the case");
@@ -334,8 +335,8 @@ Setup<D> build_box_setup(const Case& c) {
     return s;
 }
 
-template Setup<2> build_box_setup<2>(const Case&);
-template Setup<3> build_box_setup<3>(const Case&);
+template Setup<2> build_box_setup<2>(const Case&, bool);
+template Setup<3> build_box_setup<3>(const Case&, bool);
 template Domain<2> domain_of<2>(const Case&);
 template Domain<3> domain_of<3>(const Case&);
 

@@ -14,8 +14,9 @@ struct Setup {
 
 // Walls first, then fluid. Fluid lattice nodes closer than 3/4 dp to a wall particle are
 // dropped (they would sit on the wall); fluid starts at rest-state hydrostatic density.
+// particles false: the groups with their fields but no particles, and the domain.
 template <int D>
-Setup<D> build_box_setup(const Case& c);
+Setup<D> build_box_setup(const Case& c, bool particles = true);
 
 // Rows of particles in each wall, the first on the wall surface: by default enough that a
 // fluid particle one spacing from the wall has a full kernel support.

@@ -159,9 +159,9 @@ void add_die_walls(Particles<D>& p, const Case& c, const Die<D>& die, const std:
 }
 
 template <int D>
-CaseSetup<D> setup_from_die(const Case& c) {
+CaseSetup<D> setup_from_die(const Case& c, bool particles) {
     const std::shared_ptr<const Die<D>> die = read_die<D>(c);
-    Setup<D> boxes = build_box_setup<D>(c);
+    Setup<D> boxes = build_box_setup<D>(c, particles);
     CaseSetup<D> s{std::move(boxes.particles), boxes.domain, std::nullopt, cavity_of<D>(die)};
     std::optional<Gate<D>> gate;
     double duct = 0;
@@ -170,9 +170,9 @@ CaseSetup<D> setup_from_die(const Case& c) {
         const Inlet<D> probe(gate->shape, shot_profile_of(c, gate->shape.gate_measure), wall_layer_count(c), c.density);
         if (gate->duct) duct = probe.depth() + c.spacing;
     }
-    add_die_walls<D>(s.particles, c, *die, gate, duct);
+    if (particles) add_die_walls<D>(s.particles, c, *die, gate, duct);
     if (gate) {
-        s.inlet = place_inlet<D>(c, std::move(gate->shape), s.particles);
+        s.inlet = particles ? place_inlet<D>(c, std::move(gate->shape), s.particles) : inlet_of<D>(c, std::move(gate->shape));
         s.cavity->gate_allowance = s.inlet->shape().normal * (0.5 * c.spacing);
     }
     return s;
@@ -181,15 +181,16 @@ CaseSetup<D> setup_from_die(const Case& c) {
 }  // namespace
 
 template <int D>
-CaseSetup<D> build_case_setup(const Case& c) {
-    if (!c.geometry_file.file.empty()) return setup_from_die<D>(c);
-    Setup<D> boxes = build_box_setup<D>(c);
+CaseSetup<D> build_case_setup(const Case& c, bool particles) {
+    if (!c.geometry_file.file.empty()) return setup_from_die<D>(c, particles);
+    Setup<D> boxes = build_box_setup<D>(c, particles);
     CaseSetup<D> s{std::move(boxes.particles), boxes.domain, std::nullopt, std::nullopt};
-    if (c.inlet.active()) s.inlet = place_inlet<D>(c, inlet_shape_of<D>(c), s.particles);
+    if (c.inlet.active())
+        s.inlet = particles ? place_inlet<D>(c, inlet_shape_of<D>(c), s.particles) : inlet_of<D>(c, inlet_shape_of<D>(c));
     return s;
 }
 
-template CaseSetup<2> build_case_setup<2>(const Case&);
-template CaseSetup<3> build_case_setup<3>(const Case&);
+template CaseSetup<2> build_case_setup<2>(const Case&, bool);
+template CaseSetup<3> build_case_setup<3>(const Case&, bool);
 
 }  // namespace sphcast

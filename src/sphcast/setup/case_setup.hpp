@@ -43,7 +43,10 @@ struct CaseSetup {
     std::optional<Cavity<D>> cavity;  // set when the case has a die drawing
 };
 
+// particles false: everything but the particles (their groups empty, with their fields) and
+// the inlet not placed (Inlet::place), for a process of a distributed run that gets its
+// particles from process 0 (run/processes.hpp, set_up_case).
 template <int D>
-CaseSetup<D> build_case_setup(const Case& c);
+CaseSetup<D> build_case_setup(const Case& c, bool particles = true);
 
 }  // namespace sphcast

@@ -39,16 +39,23 @@ ShotProfile shot_profile_of(const Case& c, double gate_measure) {
 }
 
 template <int D>
-std::optional<Inlet<D>> place_inlet(const Case& c, InletShape<D> shape, Particles<D>& p) {
+std::optional<Inlet<D>> inlet_of(const Case& c, InletShape<D> shape) {
     if (!c.inlet.active()) return std::nullopt;
     const double gate = shape.gate_measure;
-    Inlet<D> inlet(std::move(shape), shot_profile_of(c, gate), wall_layer_count(c), c.density);
-    inlet.place(p);
+    return Inlet<D>(std::move(shape), shot_profile_of(c, gate), wall_layer_count(c), c.density);
+}
+
+template <int D>
+std::optional<Inlet<D>> place_inlet(const Case& c, InletShape<D> shape, Particles<D>& p) {
+    std::optional<Inlet<D>> inlet = inlet_of<D>(c, std::move(shape));
+    if (inlet) inlet->place(p);
     return inlet;
 }
 
 template InletShape<2> inlet_shape_of<2>(const Case&);
 template InletShape<3> inlet_shape_of<3>(const Case&);
+template std::optional<Inlet<2>> inlet_of<2>(const Case&, InletShape<2>);
+template std::optional<Inlet<3>> inlet_of<3>(const Case&, InletShape<3>);
 template std::optional<Inlet<2>> place_inlet<2>(const Case&, InletShape<2>, Particles<2>&);
 template std::optional<Inlet<3>> place_inlet<3>(const Case&, InletShape<3>, Particles<3>&);
 

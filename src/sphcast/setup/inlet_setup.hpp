@@ -17,5 +17,8 @@ ShotProfile shot_profile_of(const Case& c, double gate_measure);
 // Builds the inlet from its shape and adds its particles; nullopt when the case has none.
 template <int D>
 std::optional<Inlet<D>> place_inlet(const Case& c, InletShape<D> shape, Particles<D>& p);
+// The same without its particles (Inlet::place adds them).
+template <int D>
+std::optional<Inlet<D>> inlet_of(const Case& c, InletShape<D> shape);
 
 }  // namespace sphcast
