@@ -40,6 +40,10 @@ public:
     BinaryWriter& stream() { return out_; }
     [[noreturn]] void fail(const std::string& what) const { throw std::logic_error("saving a checkpoint: " + what); }
 
+    // Whether the melt and the walls travel; without them, the rest of a run's state (what
+    // process 0 of a distributed resume sends the other processes).
+    bool particles = true;
+
 private:
     BinaryWriter& out_;
 };
@@ -68,6 +72,8 @@ public:
 
     BinaryReader& stream() { return in_; }
     [[noreturn]] void fail(const std::string& what) const { in_.fail(what); }
+
+    bool particles = true;  // as Saver's: false leaves the melt and the walls empty
 
 private:
     BinaryReader& in_;

@@ -249,6 +249,16 @@ std::vector<double> Decomposition<D>::concatenated(std::span<const double> v) co
     return all;
 }
 
+template <int D>
+void Decomposition<D>::broadcast(std::string& bytes) const {
+    Timed t{comm_seconds_};
+    unsigned long long n = bytes.size();
+    MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, comm_);
+    bytes.resize(std::size_t(n));
+    MPI_Bcast(bytes.data(), mpi_count(bytes.size()), MPI_BYTE, 0, comm_);
+    collectives_ += 2;
+}
+
 // The melt and the walls this process owns, weighted.
 template <int D>
 double Decomposition<D>::work(const Particles<D>& p) const {

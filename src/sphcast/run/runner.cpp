@@ -108,10 +108,7 @@ public:
         auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
         auto last_note = t0;
         if (resume_) {
-            BinaryReader in = read_checkpoint(checkpoint_path(o_.out_dir), c_);
-            Loader loader(in);
-            state.archive(loader);
-            if (!in.at_end()) in.fail("bytes left over after the run's state");
+            load_checkpoint(state);
         } else {
             write_outputs(sim, outputs);
             next_output_ = clock.next_after(sim.time());
@@ -203,6 +200,31 @@ private:
             if (run.probes_) a(*run.probes_);
         }
     };
+
+    // A distributed run's checkpoint is a serial one: process 0 loads it whole and sends the
+    // other processes the rest of the state; each gets its particles from process 0 at the
+    // first step (Simulation::archive), so that none but process 0 holds the whole run.
+    void load_checkpoint(State& state) {
+        std::string rest;
+        if (is_root_process()) {
+            BinaryReader in = read_checkpoint(checkpoint_path(o_.out_dir), c_);
+            Loader loader(in);
+            state.archive(loader);
+            if (!in.at_end()) in.fail("bytes left over after the run's state");
+            if (!dist_) return;
+            BinaryWriter out;
+            Saver saver(out);
+            saver.particles = false;
+            state.archive(saver);
+            rest = out.bytes();
+        }
+        dist_->broadcast(rest);
+        if (is_root_process()) return;
+        BinaryReader in(std::move(rest), "process 0's checkpoint");
+        Loader loader(in);
+        loader.particles = false;
+        state.archive(loader);
+    }
 
     // A jet on a plate: the first probe's mean and scatter over the steady window against the
     // stagnation pressure rho0 U^2 / 2 of the inlet's velocity at the end.

@@ -98,6 +98,11 @@ void Simulation<D>::remove_outflow() {
 
 template <int D>
 void Simulation<D>::step(double t_limit) {
+    if (redistribute_) {
+        redistribute_ = false;
+        dist_->start(p_, scheme_->support(), domain_);
+        sort_walls();
+    }
     if (dist_ && dist_->exchange(p_, scheme_->support())) sort_walls();
     sort(nb_.fluid, p_.fluid);  // Sec. 4.2
     nb_.inlet.build(p_.inlet, scheme_->support(), domain_);  // on every process alike

@@ -70,7 +70,10 @@ public:
     // continues bit for bit like the run that saved it.
     template <class A>
     void archive(A& a) {
-        for (ParticleGroup* g : {&p_.fluid, &p_.inlet, &p_.wall}) a(*g);
+        for (ParticleGroup* g : {&p_.fluid, &p_.inlet, &p_.wall}) {
+            if (a.particles || g == &p_.inlet) a(*g);  // the inlet set is on every process
+            else if constexpr (A::loading) g->resize(0);
+        }
         a(p_.next_id);
         a(time_);
         a(dt_prev_);
@@ -85,8 +88,11 @@ public:
             if (bool(has_inlet) != inlet_.has_value()) a.fail("the saved run and this case differ in having an inlet");
         if (inlet_) a(*inlet_);
         if constexpr (A::loading) {
-            if (dist_) dist_->start(p_, scheme_->support(), domain_);  // a saved run is whole: each process takes its part
-            sort_walls();
+            // A saved run is whole, on process 0 (or on every process): each process takes its
+            // part at the next step, which they all reach together (process 0 loads before the
+            // others have the rest of the state from it).
+            if (dist_) redistribute_ = true;
+            else sort_walls();
         }
     }
 
@@ -119,6 +125,7 @@ private:
     Particles<D> p_;
     Neighbours<D> nb_;
     std::optional<Inlet<D>> inlet_;
+    bool redistribute_ = false;  // a loaded state awaits the decomposition's start
     std::unique_ptr<Distribution<D>> dist_;
     std::vector<std::uint32_t> order_;  // the last sort's permutation, for the decomposition
     double outflow_mass_ = 0;
