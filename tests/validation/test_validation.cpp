@@ -87,10 +87,11 @@ TEST(Validation, DamBreak3DFront) {
     expect_front_matches_martin_moyce(run_shipped_case("dam_break_3d"), 0.015);
 }
 
-// The same two runs with the modern preset (Fourtakas density diffusion, alpha = 0.02, no
-// MLS), against the same bars. Measured: 2D front +2.94 %, shifted 2.33 %, raw 12.1 %, height
-// 1.98 %, density 0.84 %; 3D front +2.83 %, shifted 1.96 %, raw 12.5 %, height 4.5 %, density
-// 1.27 % (the paper's scheme: +1.18 % and -0.37 %). Less dissipation, a faster front.
+// The same two runs with the modern preset (Wendland C2 at h = 2 dp, Fourtakas density
+// diffusion, alpha = 0.02, no MLS), against the same bars. Measured: 2D front +2.40 %, shifted
+// 2.36 %, raw 12.2 %, height 1.98 %, density 0.83 %; 3D front +0.98 %, shifted 2.05 %, raw
+// 11.1 %, height 2.23 %, density 1.33 % (the paper's scheme: +1.18 % and -0.37 %). Less
+// dissipation, a faster front; the 2D front moves by +-0.6 % with the CFL factor (README).
 TEST(Validation, DamBreak2DFrontModernScheme) {
     expect_front_matches_martin_moyce(run_shipped_case("dam_break_2d", {"numerics.scheme=modern"}), 0.01);
 }
