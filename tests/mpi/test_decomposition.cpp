@@ -82,7 +82,8 @@ struct Comparison {
 };
 
 // Where the distributed run's set-up is made: on process 0 alone, which sends each process
-// its particles (as `sphcast run` does), or whole on every process (as a resumed run is).
+// its particles (as `sphcast run` and `sphcast resume` do), or whole on every process (the
+// decomposition's other way to start).
 enum class SetUp { on_process_0, on_every_process };
 
 // Runs the case serially and decomposed for `steps` steps; on rank 0, how they compare.
@@ -157,8 +158,7 @@ TEST(Decomposition, DamBreak2dIsBitIdenticalToOneProcess) {
     if (processes() > 1) { EXPECT_GT(fig.halo_max, 0u); }
 }
 
-// The same from a set-up made whole on every process (a resumed run's: each loads the whole
-// checkpoint and keeps its part).
+// The same from a set-up made whole on every process, each keeping its part.
 TEST(Decomposition, DamBreak2dSetUpOnEveryProcessIsBitIdenticalToOneProcess) {
     const Case c = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
     const Comparison r = compare<2>(c, 70, SetUp::on_every_process);
