@@ -81,10 +81,23 @@ struct Comparison {
     std::size_t steps_with_other_count = 0;  // steps after which the processes' melt did not add up
 };
 
-// Where the distributed run's set-up is made: on process 0 alone, which sends each process
-// its particles (as `sphcast run` and `sphcast resume` do), or whole on every process (the
-// decomposition's other way to start).
-enum class SetUp { on_process_0, on_every_process };
+// Where the distributed run's particles start: on process 0 alone, which sends each process
+// its particles (as `sphcast run` does), or scattered over the processes at random, each
+// sending the others theirs (as after loading a distributed checkpoint's parts).
+enum class SetUp { on_process_0, scattered };
+
+// Of the whole set-up on every process, the particles a hash of their id gives this one.
+template <int D>
+CaseSetup<D> scattered_setup(const Case& c) {
+    CaseSetup<D> s = build_case_setup<D>(c);
+    for (ParticleGroup* g : {&s.particles.fluid, &s.particles.wall}) {
+        const std::uint32_t* id = integer_field<std::uint32_t>(*g, "id");
+        std::vector<char> other(g->size());
+        for (std::size_t i = 0; i < g->size(); ++i) other[i] = int((id[i] * 2654435761u >> 16) % unsigned(processes())) != rank();
+        g->erase_flagged(other);
+    }
+    return s;
+}
 
 // Runs the case serially and decomposed for `steps` steps; on rank 0, how they compare.
 template <int D>
@@ -92,7 +105,8 @@ Comparison compare(const Case& c, int steps, SetUp how = SetUp::on_process_0, De
     auto build = [&](bool distributed) {
         std::unique_ptr<Distribution<D>> dist;
         if (distributed) dist = std::make_unique<Decomposition<D>>(MPI_COMM_WORLD);
-        CaseSetup<D> s = distributed && how == SetUp::on_process_0 ? set_up_case<D>(c, dist.get()) : build_case_setup<D>(c);
+        CaseSetup<D> s = !distributed ? build_case_setup<D>(c)
+                         : how == SetUp::on_process_0 ? set_up_case<D>(c, dist.get()) : scattered_setup<D>(c);
         return Simulation<D>(solver_config_of(c), std::move(s.particles), s.domain, std::move(s.inlet), {}, std::move(dist));
     };
     Simulation<D> serial = build(false), split = build(true);
@@ -158,10 +172,10 @@ TEST(Decomposition, DamBreak2dIsBitIdenticalToOneProcess) {
     if (processes() > 1) { EXPECT_GT(fig.halo_max, 0u); }
 }
 
-// The same from a set-up made whole on every process, each keeping its part.
-TEST(Decomposition, DamBreak2dSetUpOnEveryProcessIsBitIdenticalToOneProcess) {
+// The same from particles scattered over the processes at random.
+TEST(Decomposition, DamBreak2dScatteredSetUpIsBitIdenticalToOneProcess) {
     const Case c = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
-    const Comparison r = compare<2>(c, 70, SetUp::on_every_process);
+    const Comparison r = compare<2>(c, 70, SetUp::scattered);
     if (rank() != 0) return;
     expect_same(r, 500u);
 }
@@ -257,7 +271,7 @@ TEST(Decomposition, PeriodicChannelIsBitIdenticalToOneProcess) {
 // After a rebalance no process holds more than 1.1 x the mean work.
 TEST(Decomposition, RebalanceBoundsTheWorkImbalance) {
     const Case c = read_case(root("cases/dam_break_2d.yaml"), {"particles.spacing=0.0028575"});
-    sphcast::Setup<2> setup = build_box_setup<2>(c);
+    sphcast::Setup<2> setup = build_box_setup<2>(c, rank() == 0);
     DecompositionOptions counted;
     counted.measured_cost = false;  // the counts, which do not depend on the machine's load
     auto dist = std::make_unique<Decomposition<2>>(MPI_COMM_WORLD, counted);
@@ -280,7 +294,7 @@ namespace {
 // returns the interior and edge particles of this process.
 template <int D>
 std::pair<std::size_t, std::size_t> check_interior(const Case& c, int steps) {
-    sphcast::Setup<D> setup = build_box_setup<D>(c);
+    sphcast::Setup<D> setup = build_box_setup<D>(c, rank() == 0);
     const Domain<D> domain = setup.domain;
     auto dist = std::make_unique<Decomposition<D>>(MPI_COMM_WORLD);
     Decomposition<D>* d = dist.get();

@@ -277,7 +277,7 @@ double Decomposition<D>::work_imbalance(const Particles<D>& p) const {
 }
 
 template <int D>
-void Decomposition<D>::partition(const Particles<D>& p, bool all_on_every_process) {
+void Decomposition<D>::partition(const Particles<D>& p) {
     Objects o;
     o.dim = D;
     auto add = [&](const ParticleGroup& g, float weight) {
@@ -285,7 +285,7 @@ void Decomposition<D>::partition(const Particles<D>& p, bool all_on_every_proces
         const std::uint32_t* id = integer_field<std::uint32_t>(g, "id");
         const std::uint8_t* halo = integer_field<std::uint8_t>(g, "halo");
         for (std::size_t i = 0; i < g.size(); ++i) {
-            if (halo[i] || (all_on_every_process && int(i % std::size_t(size_)) != rank_)) continue;
+            if (halo[i]) continue;
             for (int a = 0; a < D; ++a) o.x.push_back(x.c[a][i]);
             o.weight.push_back(weight);
             o.id.push_back(id[i]);
@@ -314,14 +314,6 @@ void Decomposition<D>::partition(const Particles<D>& p, bool all_on_every_proces
     zoltan_check(Zoltan_RCB_Box(zz_, rank_, &dims, &lo[0], &lo[1], &lo[2], &hi[0], &hi[1], &hi[2]), "box of a part");
     box_lo_.assign(lo, lo + D);
     box_hi_.assign(hi, hi + D);
-}
-
-template <int D>
-void Decomposition<D>::keep_owned(ParticleGroup& g) {
-    const VectorRef<D> x = vector_field<D>(g, "position");
-    std::vector<char> other(g.size(), 0);
-    for (std::size_t i = 0; i < g.size(); ++i) other[i] = owner(x[i]) != rank_;
-    g.erase_flagged(other);
 }
 
 // From process 0, which set up the whole case, to each process the particles in its box: one
@@ -517,19 +509,18 @@ template <int D>
 void Decomposition<D>::start(Particles<D>& p, real support, const Domain<D>& domain) {
     domain_ = domain;
     const double here = double(p.fluid.size() + p.wall.size());
-    // The set-up on process 0 alone (run/processes.hpp), or the whole of it on every process.
+    // The set-up on process 0 alone (run/processes.hpp), or particles anywhere (the parts of
+    // a distributed checkpoint): each goes to the process whose box holds it.
     const bool from_root = max(rank_ == 0 ? 0.0 : here) == 0;
-    const double total = from_root ? sum(here) : here;
+    const double total = sum(here);
+    wall_lattice_ = whole_lattice(p.wall);  // the serial one
+    partition(p);
     if (from_root) {
-        wall_lattice_ = whole_lattice(p.wall);  // the serial one
-        partition(p, false);
         scatter_from_root(p.fluid);
         scatter_from_root(p.wall);
     } else {
-        wall_lattice_ = lattice_of(vector_field<D>(p.wall, "position"), p.wall.size());
-        partition(p, true);
-        keep_owned(p.fluid);
-        keep_owned(p.wall);
+        migrate(p.wall);
+        migrate(p.fluid);
     }
     if (min(double(p.fluid.size() + p.wall.size())) == 0)
         throw InputError(std::to_string(size_) + " processes for " + std::to_string(std::size_t(total)) +
@@ -544,7 +535,7 @@ template <int D>
 void Decomposition<D>::rebalance(Particles<D>& p, real support) {
     drop_ghosts(p.fluid, fluid_halo_);
     drop_ghosts(p.wall, wall_halo_);
-    partition(p, false);
+    partition(p);
     migrate(p.wall);
     migrate(p.fluid);
     build_halo(p.wall, wall_halo_, support);

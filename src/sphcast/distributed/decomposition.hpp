@@ -119,8 +119,7 @@ private:
         void clear();
     };
 
-    void partition(const Particles<D>& p, bool all_on_every_process);
-    void keep_owned(ParticleGroup& g);
+    void partition(const Particles<D>& p);
     void scatter_from_root(ParticleGroup& g);
     CellLattice<D> whole_lattice(const ParticleGroup& g) const;  // collective: the box and count over the processes
     void migrate(ParticleGroup& g);

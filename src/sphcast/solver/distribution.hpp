@@ -26,8 +26,9 @@ public:
     // The fields the decomposition carries (the halo flag) on every group.
     virtual void declare_fields(Particles<D>& p) const = 0;
     // Once, before the first step (collective): process 0 set up the whole case and sends each
-    // process its part, or every process set up the whole case and keeps its part; then each
-    // takes the ghost copies of the walls next to it (across periodic axes of the domain too).
+    // process its part, one at a time, or the processes hold particles anywhere (the parts of a
+    // distributed checkpoint) and send each to its owner; then each takes the ghost copies of
+    // the walls next to it (across periodic axes of the domain too).
     virtual void start(Particles<D>& p, real support, const Domain<D>& domain) = 0;
     // Before a step's sort: melt to the process that owns its place (after a rebalance, walls
     // too), and ghost copies of the neighbours' melt. Returns true when the walls changed.
