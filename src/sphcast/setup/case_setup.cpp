@@ -172,7 +172,8 @@ CaseSetup<D> setup_from_die(const Case& c, bool particles) {
     }
     if (particles) add_die_walls<D>(s.particles, c, *die, gate, duct);
     if (gate) {
-        s.inlet = particles ? place_inlet<D>(c, std::move(gate->shape), s.particles) : inlet_of<D>(c, std::move(gate->shape));
+        s.inlet = inlet_of<D>(c, std::move(gate->shape));
+        if (particles) s.inlet->place(s.particles);
         s.cavity->gate_allowance = s.inlet->shape().normal * (0.5 * c.spacing);
     }
     return s;
@@ -185,8 +186,10 @@ CaseSetup<D> build_case_setup(const Case& c, bool particles) {
     if (!c.geometry_file.file.empty()) return setup_from_die<D>(c, particles);
     Setup<D> boxes = build_box_setup<D>(c, particles);
     CaseSetup<D> s{std::move(boxes.particles), boxes.domain, std::nullopt, std::nullopt};
-    if (c.inlet.active())
-        s.inlet = particles ? place_inlet<D>(c, inlet_shape_of<D>(c), s.particles) : inlet_of<D>(c, inlet_shape_of<D>(c));
+    if (c.inlet.active()) {
+        s.inlet = inlet_of<D>(c, inlet_shape_of<D>(c));
+        if (particles) s.inlet->place(s.particles);
+    }
     return s;
 }
 
