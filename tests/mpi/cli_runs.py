@@ -3,8 +3,8 @@
 paper's last snapshot time: the fill fraction at the paper's four times within 0.5 % of the
 cavity, the melt's mass and count exact, the same pictures, fill map and voids table on 2 and
 4 processes, whose fill samples (and the thermal map's) sum the processes' parts instead of
-gathering the particles; a checkpoint written on 2 processes resumes on 2 (and on 4) to the uninterrupted
-run's results; a run with particle shifting, the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
+gathering the particles; a checkpoint written on 2 processes, in a part file a process, resumes on one,
+2 and 4 to the uninterrupted run's results (the jet's outflow too); a run with particle shifting, the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
 dam break and the 3D hydrostatic tank are the same on 2 processes; snapshots in per-process pieces
 read back to one process's particles; too many processes for
 a case is refused with a message.
@@ -128,10 +128,14 @@ with tempfile.TemporaryDirectory() as tmp:
         for name in ("series.csv", "voids.csv", "fill.vti", "fill_time.png", "snapshots.png"):
             same_bytes(dirs[1], dirs[n], name)
 
-    # Checkpoint on 2 processes, resume on 2 and on 4: the uninterrupted 2-process run's results.
-    for resume_np in (2, 4):
+    # Checkpoint on 2 processes (each writing its particles to a part file), resume on one, on
+    # 2 and on 4: the uninterrupted 2-process run's results.
+    for resume_np in (0, 2, 4):
         cp = tmp / f"cp{resume_np}"
         run(2, ["run", case, "--out", str(cp), "--stop-after-steps", "2500"] + common)
+        parts = sorted(p.name for p in cp.glob("checkpoint.step*.part*.bin"))
+        if len(parts) != 2:
+            failures.append(f"a checkpoint on 2 processes left the part files {parts}")
         run(resume_np, ["resume", str(cp), "--threads", "1"])
         for name in ("series.csv", "voids.csv", "fill.vti", "snapshots.png"):
             same_bytes(dirs[2], cp, name)
@@ -178,11 +182,26 @@ with tempfile.TemporaryDirectory() as tmp:
     print(f"poiseuille_2d (periodic) on 2 processes: L2 error {two.get('poiseuille_l2_final'):.3g} of the peak, as on one process")
 
     # Pressure probes read where their point's owner computed them: probes.csv as on one process.
-    jet = [str(source / "cases" / "jet_impingement_2d.yaml"), "--set", "time.end=0.008", "--set",
-           "validation.type=none", "--threads", "1", "--overwrite"]
+    jet = [str(source / "cases" / "jet_impingement_2d.yaml"), "--set", "time.end=0.008", "--set", "time.output_times=[0.007]",
+           "--set", "validation.type=none", "--threads", "1", "--overwrite"]
     for n in (1, 2):
         run(n if n > 1 else 0, ["run"] + jet[:1] + ["--out", str(tmp / f"jet{n}")] + jet[1:])
     same_bytes(tmp / "jet1", tmp / "jet2", "probes.csv")
+    # Melt leaves through the jet's outlets: stopped (after checkpoints every 2 ms, whose earlier
+    # parts go) and resumed on 2 processes, its outflow counted once.
+    run(2, ["run"] + jet[:1] + ["--out", str(tmp / "jetcp"), "--checkpoint-every", "0.002", "--stop-after-steps", "3000"] + jet[1:])
+    parts = sorted(p.name for p in (tmp / "jetcp").glob("checkpoint.step*.part*.bin"))
+    if parts != ["checkpoint.step3000.part0.bin", "checkpoint.step3000.part1.bin"]:
+        failures.append(f"the jet's checkpoints on 2 processes left the part files {parts}")
+    if not float(series(tmp / "jetcp")[-1]["outflow_mass"]) > 0:
+        failures.append("the jet's melt had not reached the outlets when it stopped: the check checks nothing")
+    run(2, ["resume", str(tmp / "jetcp"), "--threads", "1"])
+    for name in ("series.csv", "probes.csv"):
+        same_bytes(tmp / "jet2", tmp / "jetcp", name)
+    one, two = summary_of(tmp / "jet2"), summary_of(tmp / "jetcp")
+    if two.get("outflow_mass") != one.get("outflow_mass") or not one.get("outflow_mass"):
+        failures.append(f"the jet resumed on 2 processes: outflow {two.get('outflow_mass')}, uninterrupted {one.get('outflow_mass')}")
+    print(f"jet stopped and resumed on 2 processes: outflow {two.get('outflow_mass'):.5g} kg/m, as uninterrupted")
 
     # With particle shifting: its surface pass and its part of the continuity equation read
     # the neighbours' divergence of position and shifting velocity across the processes.

@@ -173,6 +173,15 @@ public:
     // their columns. A checkpoint whose fields differ from the ones declared is refused.
     template <class A>
     void archive(A& a) {
+        if constexpr (A::loading) resize(0);
+        archive_part(a, nullptr);
+    }
+
+    // As archive, but saving leaves out the particles flagged in leave_out (none where null),
+    // and loading appends to the particles held: a process's own particles without the ghost
+    // copies, or several processes' parts read into one.
+    template <class A>
+    void archive_part(A& a, const std::uint8_t* leave_out) {
         std::vector<std::string> names;
         std::vector<std::uint8_t> shapes;  // type and components of each kept field
         for (const FieldSpec& f : specs_)
@@ -180,26 +189,42 @@ public:
         std::vector<std::string> saved_names = names;
         std::vector<std::uint8_t> saved_shapes = shapes;
         std::uint64_t n = size_;
+        if (leave_out && !A::loading)
+            for (std::size_t i = 0; i < size_; ++i) n -= leave_out[i] != 0;
         a(saved_names);
         a(saved_shapes);
         a(n);
+        const std::size_t first = A::loading ? size_ : 0;
         if constexpr (A::loading) {
             if (saved_names != names || saved_shapes != shapes)
                 a.fail("the particle group '" + name_ + "' was saved with the fields " + joined(saved_names) +
                        ", this sphcast declares " + joined(names) + " (a checkpoint of another version or another physics)");
             if (n > a.stream().left()) a.fail("a group of " + std::to_string(n) + " particles runs past its end");
-            resize(std::size_t(n));
+            resize(first + std::size_t(n));
             for (FieldId f = 0; f < specs_.size(); ++f)  // markers are not saved: they load as zero
                 if (specs_[f].role == FieldRole::marker)
-                    for (int k = 0; k < specs_[f].components; ++k)
-                        if (size_ > 0) std::memset(column(f, k).data(), 0, size_ * column(f, k).element_bytes());
+                    for (int k = 0; k < specs_[f].components; ++k) {
+                        Column& c = column(f, k);
+                        if (n > 0) std::memset(c.data() + first * c.element_bytes(), 0, std::size_t(n) * c.element_bytes());
+                    }
         }
+        std::vector<char> kept;
         for (FieldId f = 0; f < specs_.size(); ++f) {
             if (!specs_[f].kept()) continue;
             for (int k = 0; k < specs_[f].components; ++k) {
                 Column& c = column(f, k);
-                if constexpr (A::loading) a.stream().bytes_into(c.data(), size_ * c.element_bytes());
-                else a.stream().bytes_from(c.data(), size_ * c.element_bytes());
+                const std::size_t e = c.element_bytes();
+                if constexpr (A::loading) {
+                    a.stream().bytes_into(c.data() + first * e, std::size_t(n) * e);
+                } else if (!leave_out) {
+                    a.stream().bytes_from(c.data(), size_ * e);
+                } else {
+                    kept.resize(std::size_t(n) * e);
+                    std::size_t m = 0;
+                    for (std::size_t i = 0; i < size_; ++i)
+                        if (!leave_out[i]) std::memcpy(kept.data() + e * m++, c.data() + i * e, e);
+                    a.stream().bytes_from(kept.data(), kept.size());
+                }
             }
         }
     }

@@ -51,7 +51,7 @@ public:
     // InputError if the saved inlet does not match this one's shape.
     template <class A>
     void archive(A& a) {
-        const std::size_t rows = home_.size();
+        const std::size_t rows = shape_.offsets.size() * std::size_t(virtual_rows_ + 1);  // as place() makes them
         a(home_);
         if constexpr (A::loading)
             if (home_.size() != rows)

@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <iterator>
+#include <vector>
 
 #include "sphcast/case/reader.hpp"
 #include "sphcast/core/error.hpp"
@@ -30,6 +31,22 @@ std::uint64_t case_hash(const Case& c) {
 }  // namespace
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& run_dir) { return run_dir / "checkpoint.bin"; }
+
+std::filesystem::path checkpoint_part_path(const std::filesystem::path& run_dir, std::uint64_t step, std::uint32_t part) {
+    return run_dir / ("checkpoint.step" + std::to_string(step) + ".part" + std::to_string(part) + ".bin");
+}
+
+void remove_stale_checkpoint_parts(const std::filesystem::path& run_dir, const CheckpointParts& kept) {
+    const std::string keep = "checkpoint.step" + std::to_string(kept.step) + ".part";
+    std::error_code ec;
+    std::vector<std::filesystem::path> stale;
+    for (const auto& entry : std::filesystem::directory_iterator(run_dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        const bool part = name.rfind("checkpoint.step", 0) == 0 && name.find(".part") != std::string::npos;
+        if (part && (kept.parts == 0 || name.rfind(keep, 0) != 0)) stale.push_back(entry.path());
+    }
+    for (const auto& path : stale) std::filesystem::remove(path, ec);
+}
 
 void write_checkpoint(const std::filesystem::path& path, const Case& c, const BinaryWriter& payload) {
     BinaryWriter header;

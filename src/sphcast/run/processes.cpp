@@ -73,8 +73,8 @@ void abort_processes([[maybe_unused]] int code) {
 }
 
 template <int D>
-CaseSetup<D> set_up_case(const Case& c, const Distribution<D>* dist) {
-    if (!dist) return build_case_setup<D>(c);
+CaseSetup<D> set_up_case(const Case& c, const Distribution<D>* dist, bool particles) {
+    if (!dist || !particles) return build_case_setup<D>(c, particles);
     const bool root = is_root_process();
     CaseSetup<D> s = build_case_setup<D>(c, root);
     const Particles<D>& p = s.particles;
@@ -86,8 +86,8 @@ CaseSetup<D> set_up_case(const Case& c, const Distribution<D>* dist) {
     return s;
 }
 
-template CaseSetup<2> set_up_case<2>(const Case&, const Distribution<2>*);
-template CaseSetup<3> set_up_case<3>(const Case&, const Distribution<3>*);
+template CaseSetup<2> set_up_case<2>(const Case&, const Distribution<2>*, bool);
+template CaseSetup<3> set_up_case<3>(const Case&, const Distribution<3>*, bool);
 template std::unique_ptr<Distribution<2>> make_distribution<2>(const Case&);
 template std::unique_ptr<Distribution<3>> make_distribution<3>(const Case&);
 

@@ -35,7 +35,8 @@ std::unique_ptr<Distribution<D>> make_distribution(const Case& c);
 // decomposition's start sends to the processes that own their places, so that no other process
 // holds the whole case; every process reads the geometry (cavity, gate) and places the inlet
 // set, with the ids process 0 gives it.
+// particles false: no process makes any (a resumed run: its checkpoint brings them).
 template <int D>
-CaseSetup<D> set_up_case(const Case& c, const Distribution<D>* dist);
+CaseSetup<D> set_up_case(const Case& c, const Distribution<D>* dist, bool particles = true);
 
 }  // namespace sphcast

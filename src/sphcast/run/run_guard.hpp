@@ -25,11 +25,21 @@ template <int D>
 class RunGuard {
 public:
     // The domain box is taken from the set-up particles (before any step); across: those of
-    // every process (collective), in a distributed run whose set-up is on process 0.
+    // every process (collective), in a distributed run whose set-up is on process 0. A resumed
+    // run's comes from its checkpoint (archive).
     RunGuard(const Case& c, const Particles<D>& setup, const Distribution<D>* across = nullptr, GuardLimits limits = {});
 
     // Throws RunError if the state after the latest step is unhealthy.
     void check(const Simulation<D>& sim);
+
+    // In a checkpoint: the box and the run of tiny steps, so that a resumed run (whose set-up
+    // has no particles) is judged as the uninterrupted one.
+    template <class A>
+    void archive(A& a) {
+        a(lo_);
+        a(hi_);
+        a(tiny_steps_);
+    }
 
 private:
     // i: the particle of group g at fault (none when g is null).

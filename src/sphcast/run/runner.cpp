@@ -80,11 +80,11 @@ public:
 
     RunReport run() {
         std::unique_ptr<Distribution<D>> distribution = make_distribution<D>(c_);
-        CaseSetup<D> setup = set_up_case<D>(c_, distribution.get());
+        CaseSetup<D> setup = set_up_case<D>(c_, distribution.get(), !resume_);
         cavity_ = std::move(setup.cavity);
         if (cavity_ && c_.fill.enabled)
             fill_.emplace(c_, *cavity_, setup.inlet ? std::optional(setup.inlet->shape().centre) : std::nullopt);
-        RunGuard<D> guard(c_, setup.particles, distribution.get());
+        guard_.emplace(c_, setup.particles, distribution.get());
         Models<D> models;
         if (!c_.probes.empty()) {
             std::vector<Vec<D>> points;
@@ -120,7 +120,7 @@ public:
             sim.step(next_output_);
             stepping_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
             ++steps_here;
-            check(guard, sim);
+            check(*guard_, sim);
             particle_steps_ += dist_ ? dist_->sum(double(dist_->owned(sim.particles()))) : double(sim.particles().size());
             if (probe_) probe_->sample(sim.time(), sim.particles(), AcrossProcesses<D>(dist_));
             if (fill_ && all_agree(fill_->due(sim.time()))) {
@@ -187,6 +187,7 @@ private:
             a(run.particle_steps_);
             a(run.wall_seconds_);
             a(run.stepping_seconds_);
+            a(*run.guard_);
             if constexpr (A::loading) run.wall_before_ = run.wall_seconds_;
             std::uint8_t has_fill = run.fill_.has_value(), has_probe = run.probe_ != nullptr;
             a(has_fill);
@@ -201,29 +202,51 @@ private:
         }
     };
 
-    // A distributed run's checkpoint is a serial one: process 0 loads it whole and sends the
-    // other processes the rest of the state; each gets its particles from process 0 at the
-    // first step (Simulation::archive), so that none but process 0 holds the whole run.
+    // Process 0 reads checkpoint.bin and sends the other processes the state without the
+    // particles; each process then reads its share of the part files (parts k, k + N, ... on
+    // process k of N, so a checkpoint resumes on any number of processes). A checkpoint with
+    // the particles in it (a serial run's) process 0 loads whole; each process gets its
+    // particles from it at the first step.
     void load_checkpoint(State& state) {
+        CheckpointParts where;
         std::string rest;
         if (is_root_process()) {
             BinaryReader in = read_checkpoint(checkpoint_path(o_.out_dir), c_);
             Loader loader(in);
+            loader(where);
+            loader.particles = where.parts == 0;
             state.archive(loader);
             if (!in.at_end()) in.fail("bytes left over after the run's state");
-            if (!dist_) return;
-            BinaryWriter out;
-            Saver saver(out);
-            saver.particles = false;
-            state.archive(saver);
-            rest = out.bytes();
+            if (dist_) {
+                BinaryWriter out;
+                Saver saver(out);
+                saver.particles = false;
+                saver(where);
+                state.archive(saver);
+                rest = out.bytes();
+            }
         }
-        dist_->broadcast(rest);
-        if (is_root_process()) return;
-        BinaryReader in(std::move(rest), "process 0's checkpoint");
-        Loader loader(in);
-        loader.particles = false;
-        state.archive(loader);
+        if (dist_) dist_->broadcast(rest);
+        if (!is_root_process()) {
+            BinaryReader in(std::move(rest), "process 0's checkpoint");
+            Loader loader(in);
+            loader.particles = false;
+            loader(where);
+            state.archive(loader);
+        }
+        for (std::uint32_t k = std::uint32_t(process_rank()); k < where.parts; k += std::uint32_t(process_count())) {
+            const fs::path path = checkpoint_part_path(o_.out_dir, where.step, k);
+            BinaryReader in = read_checkpoint(path, c_);
+            Loader loader(in);
+            std::uint64_t step = 0;
+            std::uint32_t part = 0;
+            loader(step);
+            loader(part);
+            if (step != where.step || part != k)
+                in.fail("it is not part " + std::to_string(k) + " of the checkpoint at step " + std::to_string(where.step));
+            state.sim.archive_part(loader);
+            if (!in.at_end()) in.fail("bytes left over after the process's particles");
+        }
     }
 
     // A jet on a plate: the first probe's mean and scatter over the steady window against the
@@ -279,20 +302,24 @@ private:
         return dist_->max(is_root_process() && on_root ? 1.0 : 0.0) > 0;
     }
 
-    // The guard on every process's particles; one that fails stops them all, with its message.
-    void check(RunGuard<D>& guard, const Simulation<D>& sim) const {
-        if (!dist_) {
-            guard.check(sim);
-            return;
-        }
+    // Runs f on every process; one that throws stops them all, with its message (the others
+    // with `elsewhere`), rather than leaving them waiting for it at a later reduction.
+    template <class F>
+    void on_every_process(F&& f, const char* elsewhere) const {
+        if (!dist_) return f();
         std::string failure;
         try {
-            guard.check(sim);
-        } catch (const RunError& e) {
+            f();
+        } catch (const std::exception& e) {
             failure = e.what();
         }
         if (dist_->max(failure.empty() ? 0.0 : 1.0) == 0) return;
-        throw RunError(failure.empty() ? "another process's particles failed the run's checks (its message is above)" : failure);
+        throw RunError(failure.empty() ? elsewhere : failure);
+    }
+
+    // The guard on every process's particles.
+    void check(RunGuard<D>& guard, const Simulation<D>& sim) const {
+        on_every_process([&] { guard.check(sim); }, "another process's particles failed the run's checks (its message is above)");
     }
 
     void write_outputs(Simulation<D>& sim, RunOutputs<D>& outputs) {
@@ -304,17 +331,32 @@ private:
         if (o_.verbose) o_.verbose("snapshot at t = " + std::to_string(whole.time()) + " s");
     }
 
-    // One checkpoint of the whole run, written by process 0: a distributed run's is a serial
-    // one, so it resumes on any number of processes.
+    // A serial run's checkpoint holds the whole run. In a distributed one each process writes
+    // its particles to a part file, and once every part is written process 0 writes
+    // checkpoint.bin, naming them, with the rest of the state: nothing is gathered, and an
+    // interrupted checkpoint leaves the previous one whole (its parts go only after).
     void save_checkpoint(Simulation<D>& sim, RunOutputs<D>& outputs) {
-        Simulation<D>& whole = const_cast<Simulation<D>&>(seen(sim));
+        CheckpointParts where{dist_ ? std::uint32_t(process_count()) : 0u, sim.steps()};
+        if (dist_)
+            on_every_process([&] {
+                BinaryWriter out;
+                Saver saver(out);
+                const std::uint32_t part = std::uint32_t(process_rank());
+                saver(where.step);
+                saver(part);
+                sim.archive_part(saver);
+                write_checkpoint(checkpoint_part_path(o_.out_dir, where.step, part), c_, out);
+            }, "another process could not write its part of the checkpoint (its message is above)");
         if (!is_root_process()) return;
-        State state{whole, outputs, *this};
+        State state{sim, outputs, *this};
         BinaryWriter out;
         Saver saver(out);
+        saver.particles = !dist_;
+        saver(where);
         state.archive(saver);
         write_checkpoint(checkpoint_path(o_.out_dir), c_, out);
-        if (o_.verbose) o_.verbose("checkpoint at t = " + std::to_string(whole.time()) + " s: " + checkpoint_path(o_.out_dir).string());
+        remove_stale_checkpoint_parts(o_.out_dir, where);
+        if (o_.verbose) o_.verbose("checkpoint at t = " + std::to_string(sim.time()) + " s: " + checkpoint_path(o_.out_dir).string());
     }
 
     RunReport stopped(const Simulation<D>& sim, int signal) const {
@@ -331,6 +373,7 @@ private:
     bool resume_;
     std::optional<Cavity<D>> cavity_;
     std::optional<FillMonitor<D>> fill_;
+    std::optional<RunGuard<D>> guard_;
     std::unique_ptr<ValidationProbe<D>> probe_;  // validation.type, if any
     std::shared_ptr<PressureProbes<D>> probes_;  // output.probes, if any
     const Distribution<D>* dist_ = nullptr;      // on several processes

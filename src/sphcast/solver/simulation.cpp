@@ -45,8 +45,11 @@ Simulation<D>::Simulation(const SolverConfig& c, Particles<D> particles, const D
     for (const auto& m : models_) m->initialise(p_);
     if (dist_) {
         dist_->declare_fields(p_);
-        dist_->start(p_, scheme_->support(), domain_);
         nb_.halo = dist_.get();
+        // A set-up without particles (a resumed run's, whose checkpoint brings them) starts
+        // at the first step, as a loaded state does.
+        if (dist_->max(double(p_.fluid.size() + p_.wall.size())) > 0) dist_->start(p_, scheme_->support(), domain_);
+        else loaded_ = true;
     }
     p_.for_each_group([](ParticleGroup& g) { g.shrink_to_fit(); });
     sort_walls();
@@ -98,9 +101,12 @@ void Simulation<D>::remove_outflow() {
 
 template <int D>
 void Simulation<D>::step(double t_limit) {
-    if (redistribute_) {
-        redistribute_ = false;
-        dist_->start(p_, scheme_->support(), domain_);
+    if (loaded_) {
+        loaded_ = false;
+        if (dist_) {
+            dist_->start(p_, scheme_->support(), domain_);
+            p_.for_each_group([](ParticleGroup& g) { g.shrink_to_fit(); });  // process 0 may have held the whole set
+        }
         sort_walls();
     }
     if (dist_ && dist_->exchange(p_, scheme_->support())) sort_walls();

@@ -33,8 +33,8 @@ class Simulation {
 public:
     // models: run after the scheme's passes every step; their fields are declared on the
     // particles here, zero where the set-up did not give them.
-    // distribution: where given, this process runs its part of a decomposed run; every
-    // process passes the whole set-up and keeps its part.
+    // distribution: where given, this process runs its part of a decomposed run; process 0
+    // passes the whole set-up and the others none (or each some: Distribution::start).
     Simulation(const SolverConfig& c, Particles<D> particles, const Domain<D>& domain,
                std::optional<Inlet<D>> inlet = std::nullopt, Models<D> models = {},
                std::unique_ptr<Distribution<D>> distribution = nullptr);
@@ -67,32 +67,47 @@ public:
 
     // The whole state after a step: particles in their current order, the clock, the density
     // figures, the outflow and the inlet. Loading it into a Simulation built from the same case
-    // continues bit for bit like the run that saved it.
+    // continues bit for bit like the run that saved it. Without a.particles, all but this
+    // process's part (archive_part): the rest of the state, alike on every process.
     template <class A>
     void archive(A& a) {
-        for (ParticleGroup* g : {&p_.fluid, &p_.inlet, &p_.wall}) {
-            if (a.particles || g == &p_.inlet) a(*g);  // the inlet set is on every process
-            else if constexpr (A::loading) g->resize(0);
+        if constexpr (A::loading) {
+            p_.fluid.resize(0);
+            p_.wall.resize(0);
+            outflow_mass_ = 0;
+            outflow_particles_ = 0;
         }
+        if (a.particles) archive_part(a);
+        a(p_.inlet);  // on every process
         a(p_.next_id);
         a(time_);
         a(dt_prev_);
         a(steps_);
         a(density_deviation_);
         a(max_density_deviation_);
-        a(outflow_mass_);
-        a(outflow_particles_);
         std::uint8_t has_inlet = inlet_.has_value();
         a(has_inlet);
         if constexpr (A::loading)
             if (bool(has_inlet) != inlet_.has_value()) a.fail("the saved run and this case differ in having an inlet");
         if (inlet_) a(*inlet_);
+        if constexpr (A::loading) loaded();
+    }
+
+    // This process's part of the state: its melt and walls (ghost copies left out) and the
+    // outflow it counted. Loading appends, so that a process may read several parts (a
+    // checkpoint written on more processes), and the outflow adds up.
+    template <class A>
+    void archive_part(A& a) {
+        p_.fluid.archive_part(a, halo_markers(p_.fluid));
+        p_.wall.archive_part(a, halo_markers(p_.wall));
+        double outflow_mass = outflow_mass_;
+        std::uint64_t outflow_particles = outflow_particles_;
+        a(outflow_mass);
+        a(outflow_particles);
         if constexpr (A::loading) {
-            // A saved run is whole, on process 0 (or on every process): each process takes its
-            // part at the next step, which they all reach together (process 0 loads before the
-            // others have the rest of the state from it).
-            if (dist_) redistribute_ = true;
-            else sort_walls();
+            outflow_mass_ += outflow_mass;
+            outflow_particles_ += std::size_t(outflow_particles);
+            loaded();
         }
     }
 
@@ -114,6 +129,10 @@ public:
     }
 
 private:
+    // After a load the walls' grid waits for the next step, and in a distributed run the
+    // decomposition's start, which all processes reach together (a loading process may not
+    // have the others' parts yet); parts loaded one after another are sorted once.
+    void loaded() { loaded_ = true; }
     void sort(CellGrid<D>& grid, ParticleGroup& g);
     void sort_walls();
     void remove_outflow();
@@ -125,7 +144,7 @@ private:
     Particles<D> p_;
     Neighbours<D> nb_;
     std::optional<Inlet<D>> inlet_;
-    bool redistribute_ = false;  // a loaded state awaits the decomposition's start
+    bool loaded_ = false;  // a loaded state awaits the walls' sort (and the decomposition's start)
     std::unique_ptr<Distribution<D>> dist_;
     std::vector<std::uint32_t> order_;  // the last sort's permutation, for the decomposition
     double outflow_mass_ = 0;
