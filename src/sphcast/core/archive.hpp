@@ -40,9 +40,11 @@ public:
     BinaryWriter& stream() { return out_; }
     [[noreturn]] void fail(const std::string& what) const { throw std::logic_error("saving a checkpoint: " + what); }
 
-    // Whether the melt and the walls travel; without them, the rest of a run's state (what
-    // process 0 of a distributed resume sends the other processes).
+    // Whether the melt and the walls travel (without them, the rest of a distributed run's
+    // state, whose processes hold its particles in parts), and process 0's outputs (series,
+    // snapshot sheet, fill history: not what it sends the other processes at a resume).
     bool particles = true;
+    bool outputs = true;
 
 private:
     BinaryWriter& out_;
@@ -74,6 +76,7 @@ public:
     [[noreturn]] void fail(const std::string& what) const { in_.fail(what); }
 
     bool particles = true;  // as Saver's: false leaves the melt and the walls empty
+    bool outputs = true;
 
 private:
     BinaryReader& in_;

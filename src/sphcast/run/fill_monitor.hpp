@@ -52,9 +52,14 @@ public:
     void write(const std::filesystem::path& dir, bool pictures, int picture_width) const;
     void add_figures(std::map<std::string, double>& figures) const;
     const OccupancyGrid<D>& grid() const { return grid_; }
-    // The grid's flags and fill times, the sampling clock, the voids history and the fill time.
+    // The grid's flags and fill times, the sampling clock, the voids history and the fill time;
+    // the clock alone without the outputs (the others processes' monitors only sum their parts).
     template <class A>
     void archive(A& a) {
+        a(next_);
+        a(last_sample_);
+        a(time_full_);
+        if (!a.outputs) return;
         std::vector<std::uint8_t> metal;
         std::vector<double> times;
         if constexpr (!A::loading) { metal = grid_.metal_flags(); times = grid_.fill_times(); }
@@ -68,9 +73,6 @@ public:
                 a.fail(e.what());
             }
         }
-        a(next_);
-        a(last_sample_);
-        a(time_full_);
         archive_rows(a, voids_);
         if (thermal_) a(*thermal_);
     }

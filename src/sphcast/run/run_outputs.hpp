@@ -46,6 +46,8 @@ public:
 
     template <class A>
     void archive(A& a) {
+        a(snapshots_);
+        if (!a.outputs) return;
         archive_rows(a, series_);
         a(pvd_);
         std::uint64_t shots = sheet_.size();
@@ -63,7 +65,6 @@ public:
             }
             a(s.title);
         }
-        a(snapshots_);
     }
 
 private:

@@ -221,6 +221,7 @@ private:
                 BinaryWriter out;
                 Saver saver(out);
                 saver.particles = false;
+                saver.outputs = false;
                 saver(where);
                 state.archive(saver);
                 rest = out.bytes();
@@ -231,6 +232,7 @@ private:
             BinaryReader in(std::move(rest), "process 0's checkpoint");
             Loader loader(in);
             loader.particles = false;
+            loader.outputs = false;
             loader(where);
             state.archive(loader);
         }
