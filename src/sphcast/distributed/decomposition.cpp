@@ -580,22 +580,20 @@ CellLattice<D> Decomposition<D>::lattice(const ParticleGroup& g) const {
 
 template <int D>
 CellLattice<D> Decomposition<D>::whole_lattice(const ParticleGroup& g) const {
-    CellLattice<D> l;
-    const CellLattice<D> own = lattice_of(vector_field<D>(g, "position"), g.size());
-    float least[2 * D];  // the box's low corner and its high corner negated (exactly): one MIN
+    CellLattice<D> l = lattice_of(vector_field<D>(g, "position"), g.size());
     for (int a = 0; a < D; ++a) {  // a process with none of the group leaves the box alone
-        least[a] = g.empty() ? std::numeric_limits<real>::max() : own.lo[a];
-        least[D + a] = g.empty() ? std::numeric_limits<real>::max() : -own.hi[a];
+        l.lo[a] = g.empty() ? std::numeric_limits<real>::max() : l.lo[a];
+        l.hi[a] = g.empty() ? -std::numeric_limits<real>::max() : l.hi[a];
     }
+    box_across(*this, l.lo, l.hi);
     unsigned long long n = owned_count(g), total = 0;
     {
         Timed t{comm_seconds_, &reduction_seconds_};
-        MPI_Allreduce(MPI_IN_PLACE, least, 2 * D, MPI_FLOAT, MPI_MIN, comm_);
         MPI_Allreduce(&n, &total, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
-        collectives_ += 2;
+        ++collectives_;
     }
     l.count = std::size_t(total);
-    for (int a = 0; a < D; ++a) { l.lo[a] = total ? least[a] : 0; l.hi[a] = total ? -least[D + a] : 0; }
+    if (total == 0) l.lo = l.hi = Vec<D>{};
     return l;
 }
 

@@ -36,12 +36,7 @@ RunGuard<D>::RunGuard(const Case& c, const Particles<D>& setup, const Distributi
         for (std::size_t i = 0; i < g.size(); ++i) include(vector_at<D>(g, "position", i));
     });
     for (const BoxSpec& box : c.outlets) { include(box.min); include(box.max); }
-    if (across) {
-        std::array<double, 2 * D> least;  // the low corner and the high one negated: one MIN
-        for (int a = 0; a < D; ++a) { least[a] = lo_[a]; least[D + a] = -hi_[a]; }
-        across->min_in_place(least);
-        for (int a = 0; a < D; ++a) { lo_[a] = least[a]; hi_[a] = -least[D + a]; }
-    }
+    if (across) box_across(*across, lo_, hi_);
     double extent = 0;
     for (int a = 0; a < D; ++a) extent = std::max(extent, hi_[a] - lo_[a]);
     const double margin = 0.5 * extent + 10 * c.spacing;

@@ -7,6 +7,7 @@
 // Each process owns the melt and walls inside its part of space; ghost copies of the
 // particles within a support of its part (field "halo" = 1) are appended before the sort
 // and dropped after the step. The inlet set, a few rows, is on every process.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -64,5 +65,16 @@ public:
     // Collective: process 0's bytes on every process.
     virtual void broadcast(std::string& bytes) const = 0;
 };
+
+// Collective: lo and hi, this process's box, become the box around every process's (exactly:
+// one MIN over the low corners and the negated high ones). A process holding nothing passes
+// lo = +max, hi = -max.
+template <int D, class T>
+void box_across(const Distribution<D>& d, Vec<D, T>& lo, Vec<D, T>& hi) {
+    std::array<double, 2 * D> least;
+    for (int a = 0; a < D; ++a) { least[a] = double(lo[a]); least[D + a] = -double(hi[a]); }
+    d.min_in_place(least);
+    for (int a = 0; a < D; ++a) { lo[a] = T(least[a]); hi[a] = T(-least[D + a]); }
+}
 
 }  // namespace sphcast
