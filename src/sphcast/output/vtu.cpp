@@ -21,34 +21,57 @@ std::vector<T> counting(std::size_t n, T first) {
     return v;
 }
 
-// One field over every group, in group order, D-vectors padded to 3 components; zero where
-// a group lacks it.
+// The particles a document holds: each group's own ones (not ghost copies), the inlet set's
+// only if asked.
+template <int D>
+struct Shown {
+    const Particles<D>& p;
+    bool inlet;
+
+    bool holds(const ParticleGroup& g) const { return inlet || &g != &p.inlet; }
+    std::size_t count(const ParticleGroup& g) const { return holds(g) ? owned_count(g) : 0; }
+    std::size_t size() const { return count(p.fluid) + count(p.inlet) + count(p.wall); }
+    // f(i) for each shown particle i of g, in order.
+    template <class F>
+    void each(const ParticleGroup& g, F&& f) const {
+        if (!holds(g)) return;
+        const std::uint8_t* ghost = halo_markers(g);
+        for (std::size_t i = 0; i < g.size(); ++i)
+            if (!ghost || !ghost[i]) f(i);
+    }
+};
+
+// One field over the shown particles of every group, in group order, D-vectors padded to 3
+// components; zero where a group lacks it.
 template <int D, typename T>
-std::vector<T> gathered(const Particles<D>& p, const FieldSpec& f, int out_components) {
-    std::vector<T> out(p.size() * std::size_t(out_components), T(0));
+std::vector<T> gathered(const Shown<D>& shown, const FieldSpec& f, int out_components) {
+    std::vector<T> out(shown.size() * std::size_t(out_components), T(0));
     std::size_t first = 0;
-    p.for_each_group([&](const ParticleGroup& g) {
+    shown.p.for_each_group([&](const ParticleGroup& g) {
         if (g.has(f.name)) {
             const FieldId id = g.id(f.name);
             for (int k = 0; k < f.components; ++k) {
                 const T* c = g.column(id, k).template as<T>();
-                for (std::size_t i = 0; i < g.size(); ++i) out[(first + i) * out_components + k] = c[i];
+                std::size_t m = first;
+                shown.each(g, [&](std::size_t i) { out[m++ * out_components + k] = c[i]; });
             }
         }
-        first += g.size();
+        first += shown.count(g);
     });
     return out;
 }
 
 template <int D>
-std::vector<std::uint8_t> kinds(const Particles<D>& p) {
+std::vector<std::uint8_t> kinds(const Shown<D>& shown) {
+    const Particles<D>& p = shown.p;
     std::vector<std::uint8_t> out;
-    out.reserve(p.size());
-    out.insert(out.end(), p.fluid.size(), std::uint8_t(Kind::fluid));
+    out.reserve(shown.size());
+    out.insert(out.end(), shown.count(p.fluid), std::uint8_t(Kind::fluid));
     const float* control = p.inlet.scalar_data("control_row");
-    for (std::size_t i = 0; i < p.inlet.size(); ++i)
+    shown.each(p.inlet, [&](std::size_t i) {
         out.push_back(std::uint8_t(control[i] > 0 ? Kind::inlet_control : Kind::inlet_virtual));
-    out.insert(out.end(), p.wall.size(), std::uint8_t(Kind::wall));
+    });
+    out.insert(out.end(), shown.count(p.wall), std::uint8_t(Kind::wall));
     return out;
 }
 
@@ -70,8 +93,9 @@ std::vector<FieldSpec> output_fields(const Particles<D>& p) {
 }  // namespace
 
 template <int D>
-std::string vtu_document(const Particles<D>& p, double time) {
-    const std::size_t n = p.size();
+std::string vtu_document(const Particles<D>& p, double time, bool with_inlet) {
+    const Shown<D> shown{p, with_inlet};
+    const std::size_t n = shown.size();
     const std::string count = std::to_string(n);
     AppendedData data;
 
@@ -84,13 +108,13 @@ std::string vtu_document(const Particles<D>& p, double time) {
     xml += "<PointData Scalars=\"pressure\" Vectors=\"velocity\">\n";
     for (const FieldSpec& f : output_fields(p)) {
         const int components = f.components == D ? 3 : f.components;  // VTK's vectors are 3D
-        if (f.type == FieldType::f32) xml += data.array(f.name.c_str(), components, gathered<D, float>(p, f, components));
-        else if (f.type == FieldType::u32) xml += data.array(f.name.c_str(), components, gathered<D, std::uint32_t>(p, f, components));
-        else xml += data.array(f.name.c_str(), components, gathered<D, std::uint8_t>(p, f, components));
+        if (f.type == FieldType::f32) xml += data.array(f.name.c_str(), components, gathered<D, float>(shown, f, components));
+        else if (f.type == FieldType::u32) xml += data.array(f.name.c_str(), components, gathered<D, std::uint32_t>(shown, f, components));
+        else xml += data.array(f.name.c_str(), components, gathered<D, std::uint8_t>(shown, f, components));
     }
-    xml += data.array("kind", 1, kinds(p));
+    xml += data.array("kind", 1, kinds(shown));
     xml += "</PointData>\n<Points>\n";
-    xml += data.array("Points", 3, gathered<D, float>(p, p.fluid.spec(p.fluid.id("position")), 3));
+    xml += data.array("Points", 3, gathered<D, float>(shown, p.fluid.spec(p.fluid.id("position")), 3));
     xml += "</Points>\n<Cells>\n";
     xml += data.array("connectivity", 1, counting<std::int64_t>(n, 0));
     xml += data.array("offsets", 1, counting<std::int64_t>(n, 1));
@@ -102,8 +126,8 @@ std::string vtu_document(const Particles<D>& p, double time) {
 }
 
 template <int D>
-void write_vtu(const std::filesystem::path& path, const Particles<D>& p, double time) {
-    write_file_atomic(path, vtu_document(p, time));
+void write_vtu(const std::filesystem::path& path, const Particles<D>& p, double time, bool with_inlet) {
+    write_file_atomic(path, vtu_document(p, time, with_inlet));
 }
 
 template <int D>
@@ -132,10 +156,10 @@ std::string pvtu_document(const Particles<D>& p, const std::vector<std::string>&
     return xml;
 }
 
-template std::string vtu_document<2>(const Particles<2>&, double);
-template std::string vtu_document<3>(const Particles<3>&, double);
-template void write_vtu<2>(const std::filesystem::path&, const Particles<2>&, double);
-template void write_vtu<3>(const std::filesystem::path&, const Particles<3>&, double);
+template std::string vtu_document<2>(const Particles<2>&, double, bool);
+template std::string vtu_document<3>(const Particles<3>&, double, bool);
+template void write_vtu<2>(const std::filesystem::path&, const Particles<2>&, double, bool);
+template void write_vtu<3>(const std::filesystem::path&, const Particles<3>&, double, bool);
 template std::string pvtu_document<2>(const Particles<2>&, const std::vector<std::string>&);
 template std::string pvtu_document<3>(const Particles<3>&, const std::vector<std::string>&);
 

@@ -90,17 +90,7 @@ void RunOutputs<D>::write(const Simulation<D>& sim, FillMonitor<D>* fill) {
 template <int D>
 void RunOutputs<D>::write_piece(const Simulation<D>& own) {
     if (pieces_ == 0) return;
-    if (c_.write_vtu) {
-        Particles<D> mine = own.particles();
-        mine.for_each_group([&](ParticleGroup& g) {
-            const std::uint8_t* halo = halo_markers(g);
-            if (!halo) return;
-            std::vector<char> ghost(halo, halo + g.size());
-            g.erase_flagged(ghost);
-        });
-        if (rank_ != 0) mine.inlet.erase_flagged(std::vector<char>(mine.inlet.size(), 1));
-        write_vtu(dir_ / piece_name(snapshots_, rank_), mine, own.time());
-    }
+    if (c_.write_vtu) write_vtu(dir_ / piece_name(snapshots_, rank_), own.particles(), own.time(), rank_ == 0);
     if (rank_ != 0) ++snapshots_;  // process 0 counts the snapshot in write()
 }
 
