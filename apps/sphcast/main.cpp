@@ -43,7 +43,8 @@ summary.json and particles/*.vtu indexed by particles.pvd (open it in ParaView);
 drawing also pictures/*.png, snapshots.png, fill_time.png, fill.vti and voids.csv, and with heat
 transfer (thermal.enabled) temperature_at_fill.png and cold_shuts.csv.
 An output folder that holds an earlier run is refused unless --overwrite is given.
---checkpoint-every X writes DIR/checkpoint.bin every X simulated seconds (e.g. 0.01) or every
+--checkpoint-every X writes DIR/checkpoint.bin (under mpirun with a part file a process,
+checkpoint.stepS.partK.bin) every X simulated seconds (e.g. 0.01) or every
 X of wall-clock time (30s, 10min, 2h). Ctrl-C (SIGINT) or SIGTERM stops a run after its current
 step and writes the checkpoint; `sphcast resume DIR` then finishes it exactly as if it had not
 stopped. A run that goes unstable (NaN, particles escaping, density or time step collapse)

@@ -18,8 +18,9 @@ struct RunOptions {
     std::function<void(const std::string&)> progress;  // called with one status line now and then
     double progress_seconds = 5;                         // wall time between status lines
     std::function<void(const std::string&)> verbose;    // each snapshot and checkpoint, when set
-    // Checkpoints to out_dir/checkpoint.bin (needs write_files); one is always written when
-    // the run stops early (SIGINT/SIGTERM, stop_after_steps).
+    // Checkpoints to out_dir/checkpoint.bin, in a distributed run with a part file per process
+    // (run/checkpoint_file.hpp; needs write_files); one is always written when the run stops
+    // early (SIGINT/SIGTERM, stop_after_steps).
     CheckpointEvery checkpoint_every;
     std::size_t stop_after_steps = 0;  // > 0: stop after this many steps of this call (tests)
 };
