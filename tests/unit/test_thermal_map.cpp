@@ -148,14 +148,17 @@ TEST(ThermalMap, UnfilledRegionBehindFrozenMetalIsAMisrun) {
     EXPECT_EQ(liquid.figure("misruns"), 0);
 }
 
-// The gate freezes when the metal within two cells of it is past the rigidity fraction.
+// The gate freezes when the metal of the cells it feeds is past the rigidity fraction; a
+// gate on the die's surface, off every cell's centre (here four cells outside the cavity), too.
 TEST(ThermalMap, GateFreezesWhenItsMetalIsRigid) {
-    Sampled r(Point{{0.025, 0.5}});
-    auto all = [](const Point&) { return true; };
-    r.sample(0.1, melt({at(all, 600, 0.3)}));
-    EXPECT_EQ(r.figure("gate_freeze_time"), -1);
-    r.sample(0.2, melt({{all, [](const Point& x) { return std::pair{560.0, x[0] < 0.2 ? 0.8 : 0.3}; }}}));
-    EXPECT_EQ(r.figure("gate_freeze_time"), 0.2);
+    for (const Point gate : {Point{{0.025, 0.5}}, Point{{-0.2, 0.5}}}) {
+        Sampled r(gate);
+        auto all = [](const Point&) { return true; };
+        r.sample(0.1, melt({at(all, 600, 0.3)}));
+        EXPECT_EQ(r.figure("gate_freeze_time"), -1);
+        r.sample(0.2, melt({{all, [](const Point& x) { return std::pair{560.0, x[0] < 0.2 ? 0.8 : 0.3}; }}}));
+        EXPECT_EQ(r.figure("gate_freeze_time"), 0.2) << "gate at x = " << gate[0];
+    }
 }
 
 }  // namespace

@@ -47,14 +47,9 @@ bool step_stays_in_cavity(const OccupancyGrid<D>& grid, const typename GridLayou
 template <int D>
 FlowPath<D>::FlowPath(const OccupancyGrid<D>& grid, const Vec<D, double>& gate) : distance_(grid.cell_count(), unreached) {
     const GridLayout<D>& g = grid.layout();
-    double nearest = unreached;
-    for (std::size_t c = 0; c < grid.cell_count(); ++c)
-        if (grid.cavity(c)) nearest = std::min(nearest, norm(grid.centre(c) - gate));
     using Entry = std::pair<double, std::size_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    for (std::size_t c = 0; c < grid.cell_count(); ++c) {
-        const double d = norm(grid.centre(c) - gate);
-        if (!grid.cavity(c) || d > nearest + 2 * g.size) continue;
+    for (const auto& [c, d] : gate_cells(grid, gate)) {
         gate_cells_.push_back(c);
         distance_[c] = d;
         open.push({d, c});

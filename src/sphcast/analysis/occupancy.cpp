@@ -187,7 +187,21 @@ void OccupancyGrid<D>::restore(std::vector<std::uint8_t> metal, std::vector<doub
     for (std::size_t c : cavity_list_) metal_count_ += metal_[c];
 }
 
+template <int D>
+std::vector<std::pair<std::size_t, double>> gate_cells(const OccupancyGrid<D>& grid, const Vec<D, double>& gate) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t c : grid.cavity_list()) nearest = std::min(nearest, norm(grid.centre(c) - gate));
+    std::vector<std::pair<std::size_t, double>> cells;
+    for (std::size_t c : grid.cavity_list()) {
+        const double d = norm(grid.centre(c) - gate);
+        if (d <= nearest + 2 * grid.layout().size) cells.emplace_back(c, d);
+    }
+    return cells;
+}
+
 template class OccupancyGrid<2>;
 template class OccupancyGrid<3>;
+template std::vector<std::pair<std::size_t, double>> gate_cells<2>(const OccupancyGrid<2>&, const Vec<2, double>&);
+template std::vector<std::pair<std::size_t, double>> gate_cells<3>(const OccupancyGrid<3>&, const Vec<3, double>&);
 
 }  // namespace sphcast

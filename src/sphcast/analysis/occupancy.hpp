@@ -11,6 +11,7 @@
 #include <functional>
 #include <limits>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "sphcast/analysis/grid_layout.hpp"
@@ -126,5 +127,12 @@ private:
     std::vector<double> full_fraction_;
     double full_h_ = 0;
 };
+
+// The cavity cells a gate at point `gate` feeds, ascending, with their distances from it:
+// those within two cells of the nearest cavity cell's distance (a gate on the die's surface
+// may lie off every cell's centre). The fronts' paths start there (FlowPath), and the gate
+// freezes when their metal does (ThermalMap).
+template <int D>
+std::vector<std::pair<std::size_t, double>> gate_cells(const OccupancyGrid<D>& grid, const Vec<D, double>& gate);
 
 }  // namespace sphcast

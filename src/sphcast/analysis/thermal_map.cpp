@@ -26,9 +26,7 @@ ThermalMap<D>::ThermalMap(const OccupancyGrid<D>& grid, const ThermalMapOptions&
     : grid_(grid), o_(o), fill_temperature_(grid.cell_count(), none), freeze_time_(grid.cell_count(), never),
       cold_shut_(grid.cell_count(), none) {
     if (!gate) return;
-    const double reach = 2 * grid.layout().size;
-    for (std::size_t c = 0; c < grid.cell_count(); ++c)
-        if (grid.cavity(c) && norm(grid.centre(c) - *gate) <= reach) gate_cells_.push_back(c);
+    for (const auto& cell : gate_cells(grid, *gate)) gate_cells_.push_back(cell.first);
 }
 
 template <int D>

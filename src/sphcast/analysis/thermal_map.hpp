@@ -7,7 +7,7 @@
 //    colder one decides the risk: below liquidus the fronts may not fuse);
 //  - freeze_time(cell): when the metal there first reached the rigidity fraction;
 //  - misruns: cavity never filled whose border is frozen metal (the path to it froze);
-//  - the gate's freeze time: when the metal within two cells of the gate became rigid.
+//  - the gate's freeze time: when the metal of the cells it feeds (gate_cells) became rigid.
 #include <cstddef>
 #include <cstdint>
 #include <limits>
