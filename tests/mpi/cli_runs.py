@@ -202,6 +202,13 @@ with tempfile.TemporaryDirectory() as tmp:
     if two.get("outflow_mass") != one.get("outflow_mass") or not one.get("outflow_mass"):
         failures.append(f"the jet resumed on 2 processes: outflow {two.get('outflow_mass')}, uninterrupted {one.get('outflow_mass')}")
     print(f"jet stopped and resumed on 2 processes: outflow {two.get('outflow_mass'):.5g} kg/m, as uninterrupted")
+    # A checkpoint missing a part is refused with a message naming it, on any number of processes.
+    run(2, ["run"] + jet[:1] + ["--out", str(tmp / "jetlost"), "--stop-after-steps", "200"] + jet[1:])
+    (tmp / "jetlost" / "checkpoint.step200.part1.bin").unlink()
+    for n in (0, 2):
+        r = run(n, ["resume", str(tmp / "jetlost"), "--threads", "1"], expect_ok=False)
+        if r.returncode == 0 or "checkpoint.step200.part1.bin is missing" not in r.stderr:
+            failures.append(f"a resume without a part of the checkpoint on {n or 1} process(es): exit {r.returncode}, stderr: {r.stderr[-500:]}")
 
     # With particle shifting: its surface pass and its part of the continuity equation read
     # the neighbours' divergence of position and shifting velocity across the processes.

@@ -250,12 +250,12 @@ std::vector<double> Decomposition<D>::concatenated(std::span<const double> v) co
 }
 
 template <int D>
-void Decomposition<D>::broadcast(std::string& bytes) const {
+void Decomposition<D>::broadcast(std::string& bytes, int from) const {
     Timed t{comm_seconds_};
     unsigned long long n = bytes.size();
-    MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, 0, comm_);
+    MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, from, comm_);
     bytes.resize(std::size_t(n));
-    MPI_Bcast(bytes.data(), mpi_count(bytes.size()), MPI_BYTE, 0, comm_);
+    MPI_Bcast(bytes.data(), mpi_count(bytes.size()), MPI_BYTE, from, comm_);
     collectives_ += 2;
 }
 

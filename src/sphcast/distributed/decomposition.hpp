@@ -91,7 +91,7 @@ public:
     void sum_in_place(std::vector<std::int64_t>& v) const override;
     void min_in_place(std::span<double> v) const override;
     std::vector<double> concatenated(std::span<const double> v) const override;
-    void broadcast(std::string& bytes) const override;
+    void broadcast(std::string& bytes, int from) const override;
 
     int rank() const { return rank_; }
     int processes() const { return size_; }

@@ -227,7 +227,7 @@ private:
                 rest = out.bytes();
             }
         }
-        if (dist_) dist_->broadcast(rest);
+        if (dist_) dist_->broadcast(rest, 0);
         if (!is_root_process()) {
             BinaryReader in(std::move(rest), "process 0's checkpoint");
             Loader loader(in);
@@ -236,19 +236,28 @@ private:
             loader(where);
             state.archive(loader);
         }
-        for (std::uint32_t k = std::uint32_t(process_rank()); k < where.parts; k += std::uint32_t(process_count())) {
-            const fs::path path = checkpoint_part_path(o_.out_dir, where.step, k);
-            BinaryReader in = read_checkpoint(path, c_);
-            Loader loader(in);
-            std::uint64_t step = 0;
-            std::uint32_t part = 0;
-            loader(step);
-            loader(part);
-            if (step != where.step || part != k)
-                in.fail("it is not part " + std::to_string(k) + " of the checkpoint at step " + std::to_string(where.step));
-            state.sim.archive_part(loader);
-            if (!in.at_end()) in.fail("bytes left over after the process's particles");
-        }
+        on_every_process([&] {
+            for (std::uint32_t k = std::uint32_t(process_rank()); k < where.parts; k += std::uint32_t(process_count()))
+                load_part(state, where, k);
+        });
+    }
+
+    void load_part(State& state, const CheckpointParts& where, std::uint32_t k) {
+        const fs::path path = checkpoint_part_path(o_.out_dir, where.step, k);
+        if (!fs::exists(path))
+            throw InputError(path.string() + " is missing: the checkpoint at step " + std::to_string(where.step) + " has " +
+                             std::to_string(where.parts) + " parts, one from each process that wrote it; restore it "
+                             "(all parts and checkpoint.bin belong together) or start the run again");
+        BinaryReader in = read_checkpoint(path, c_);
+        Loader loader(in);
+        std::uint64_t step = 0;
+        std::uint32_t part = 0;
+        loader(step);
+        loader(part);
+        if (step != where.step || part != k)
+            in.fail("it is not part " + std::to_string(k) + " of the checkpoint at step " + std::to_string(where.step));
+        state.sim.archive_part(loader);
+        if (!in.at_end()) in.fail("bytes left over after the process's particles");
     }
 
     // A jet on a plate: the first probe's mean and scatter over the steady window against the
@@ -304,24 +313,34 @@ private:
         return dist_->max(is_root_process() && on_root ? 1.0 : 0.0) > 0;
     }
 
-    // Runs f on every process; one that throws stops them all, with its message (the others
-    // with `elsewhere`), rather than leaving them waiting for it at a later reduction.
+    // Runs f on every process; one that throws stops them all, rather than leaving them
+    // waiting for it at a later reduction: each throws the error of the first process that
+    // failed (bad input or a failed run), so that process 0 reports it.
     template <class F>
-    void on_every_process(F&& f, const char* elsewhere) const {
+    void on_every_process(F&& f) const {
         if (!dist_) return f();
         std::string failure;
+        double kind = 0;  // 1: a failed run, 2: bad input
         try {
             f();
+        } catch (const InputError& e) {
+            failure = e.what();
+            kind = 2;
         } catch (const std::exception& e) {
             failure = e.what();
+            kind = 1;
         }
-        if (dist_->max(failure.empty() ? 0.0 : 1.0) == 0) return;
-        throw RunError(failure.empty() ? elsewhere : failure);
+        const double first = dist_->min(kind > 0 ? double(process_rank()) : double(process_count()));
+        if (first >= process_count()) return;
+        if (process_rank() != int(first)) kind = 0;
+        dist_->broadcast(failure, int(first));
+        if (dist_->max(kind) == 2) throw InputError(failure);
+        throw RunError(failure);
     }
 
     // The guard on every process's particles.
     void check(RunGuard<D>& guard, const Simulation<D>& sim) const {
-        on_every_process([&] { guard.check(sim); }, "another process's particles failed the run's checks (its message is above)");
+        on_every_process([&] { guard.check(sim); });
     }
 
     void write_outputs(Simulation<D>& sim, RunOutputs<D>& outputs) {
@@ -348,7 +367,7 @@ private:
                 saver(part);
                 sim.archive_part(saver);
                 write_checkpoint(checkpoint_part_path(o_.out_dir, where.step, part), c_, out);
-            }, "another process could not write its part of the checkpoint (its message is above)");
+            });
         if (!is_root_process()) return;
         State state{sim, outputs, *this};
         BinaryWriter out;

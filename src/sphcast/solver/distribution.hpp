@@ -62,8 +62,8 @@ public:
     // Collective: every process's values, one after the other in process order, on every
     // process (what a few particles tell a validation probe, without gathering them all).
     virtual std::vector<double> concatenated(std::span<const double> v) const = 0;
-    // Collective: process 0's bytes on every process.
-    virtual void broadcast(std::string& bytes) const = 0;
+    // Collective: process `from`'s bytes on every process.
+    virtual void broadcast(std::string& bytes, int from) const = 0;
 };
 
 // Collective: lo and hi, this process's box, become the box around every process's (exactly:
