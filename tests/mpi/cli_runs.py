@@ -6,7 +6,8 @@ cavity, the melt's mass and count exact, the same pictures, fill map and voids t
 gathering the particles; a checkpoint written on 2 processes, in a part file a process, resumes on one,
 2 and 4 to the uninterrupted run's results (the jet's outflow too); a run with particle shifting, the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
 dam break and the 3D hydrostatic tank are the same on 2 processes; snapshots in per-process pieces
-read back to one process's particles; too many processes for
+read back to one process's particles, and without pictures such a run gathers the particles only
+for its summary, its series.csv still one process's; too many processes for
 a case is refused with a message.
 
 usage: cli_runs.py SPHCAST MPIEXEC SOURCE_DIR"""
@@ -238,12 +239,20 @@ with tempfile.TemporaryDirectory() as tmp:
 
     # Snapshots in pieces (output.vtu_pieces): each process writes its own particles, process 0
     # a .pvtu per snapshot that particles.pvd lists; VTK reads every snapshot to one process's
-    # particles, by id, bit for bit.
+    # particles, by id, bit for bit. Without pictures a snapshot gathers nothing (the summary
+    # alone does) and its series row, from the processes' exact sums, is one process's.
     short = ["--set", "time.end=0.01", "--set", "time.output_times=[]", "--set", "output.png=false"]
     run(0, ["run", case, "--out", str(tmp / "whole")] + common + short)
-    run(2, ["run", case, "--out", str(tmp / "pieces"), "--set", "output.vtu_pieces=true"] + common + short)
-    snapshots = compare_pieces(tmp / "whole", tmp / "pieces", 2)
-    print(f"vtu pieces on 2 processes: {snapshots} snapshots, each a .pvtu of 2 pieces that VTK reads to one process's particles")
+    for n in (2, 4):
+        pieces = tmp / f"pieces{n}"
+        run(n, ["run", case, "--out", str(pieces), "--set", "output.vtu_pieces=true"] + common + short)
+        snapshots = compare_pieces(tmp / "whole", pieces, n)
+        same_bytes(tmp / "whole", pieces, "series.csv")
+        gathers = summary_of(pieces).get("gathers")
+        if gathers != 1:
+            failures.append(f"vtu pieces on {n} processes: {gathers} gathers of the particles, the summary's alone expected")
+        print(f"vtu pieces on {n} processes: {snapshots} snapshots, each a .pvtu of {n} pieces that VTK reads to one "
+              f"process's particles; series.csv one process's, {gathers} gather (the summary's)")
 
     # More processes than a tiny case has particles: a clear error, not a hang.
     tiny = tmp / "tiny.yaml"

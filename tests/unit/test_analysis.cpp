@@ -359,6 +359,59 @@ TEST(FieldStats, ThreeDimensionsAndBadDensity) {
     EXPECT_THROW(field_stats<3>(p.fluid, 0, Vec<3, double>{}), InputError);
 }
 
+// A distributed run's series row: the sums of the pieces, added as integers, are those of the
+// whole set bit for bit, whichever way it is split and ordered; a piece's ghost copies of other
+// processes' particles (field "halo" = 1) count nowhere.
+TEST(FieldStats, PiecesAddUpToTheWholeBitForBit) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-5, 5), m(0.1f, 3.0f);
+    Particles<3> whole = empty_particles<3>();
+    std::vector<std::pair<Vec<3>, Vec<3>>> states;
+    for (int i = 0; i < 3000; ++i) {
+        const Vec<3> x{{u(rng), u(rng), u(rng)}}, v{{10 * u(rng), u(rng), 0.01f * u(rng)}};
+        add_fluid_particle<3>(whole, x, v, m(rng), 1000 + 10 * u(rng));
+        states.push_back({x, v});
+    }
+    const Vec<3, double> g{{0, 0, -9.81}};
+    const FieldStats<3> one = field_stats<3>(whole.fluid, 1000, g);
+
+    std::vector<Particles<3>> pieces(3);
+    for (Particles<3>& piece : pieces) {
+        piece = empty_particles<3>();
+        piece.fluid.declare({"halo", FieldType::u8, 1, FieldRole::marker, false, ""});
+    }
+    const float* mass = whole.fluid.scalar_data("mass");
+    const float* density = whole.fluid.scalar_data("density");
+    for (std::size_t i = whole.fluid.size(); i-- > 0;) {  // backwards: another order
+        Particles<3>& piece = pieces[rng() % 3];
+        add_fluid_particle<3>(piece, states[i].first, states[i].second, mass[i], density[i]);
+        if (rng() % 4 == 0) {  // and a ghost copy of it on another process
+            Particles<3>& other = pieces[rng() % 3];
+            const std::size_t k = add_fluid_particle<3>(other, states[i].first, states[i].second, mass[i], density[i]);
+            integer_field<std::uint8_t>(other.fluid, "halo")[k] = 1;
+        }
+    }
+    std::vector<std::int64_t> sums(FieldSums::integers, 0);
+    std::array<double, 2> most{0, 0};
+    for (const Particles<3>& piece : pieces) {
+        const FieldSums s = field_sums<3>(piece.fluid, 1000, g);
+        const std::vector<std::int64_t> part = s.sums();
+        for (std::size_t k = 0; k < sums.size(); ++k) sums[k] += part[k];
+        for (int k = 0; k < 2; ++k) most[k] = std::max(most[k], s.maxima()[k]);
+    }
+    const FieldStats<3> added = FieldSums::from(sums, most).stats<3>();
+    EXPECT_EQ(added.fluid_count, 3000u);
+    EXPECT_EQ(added.kinetic_energy, one.kinetic_energy);
+    EXPECT_EQ(added.potential_energy, one.potential_energy);
+    EXPECT_EQ(added.total_mass, one.total_mass);
+    EXPECT_EQ(added.max_speed, one.max_speed);
+    EXPECT_EQ(added.max_density_deviation, one.max_density_deviation);
+    // And they are the exact sums: the masses are floats, whose sum a long double holds exactly here.
+    long double exact_mass = 0;
+    for (std::size_t i = 0; i < whole.fluid.size(); ++i) exact_mass += mass[i];
+    EXPECT_EQ(one.total_mass, double(exact_mass));
+}
+
 // A 10 x 10 lattice at dp = 0.01 m: every particle's nearest neighbour one dp away. Shift every
 // other column by 0.6 dp towards its left neighbour (columns paired 0.4 dp apart, 1.6 dp to the
 // next pair): all nearest distances 0.4 dp, all paired. One lone particle 5 dp from the rest is

@@ -31,13 +31,14 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
 }
 
 template <int D>
-FieldStats<D> field_stats(const ParticleGroup& fluid, double rho0, const Vec<D, double>& gravity) {
+FieldSums field_sums(const ParticleGroup& fluid, double rho0, const Vec<D, double>& gravity) {
     if (!(rho0 > 0)) throw InputError("field_stats: rest density must be positive");
-    FieldStats<D> s{0, 0, 0, 0, 0, 0};
-    double max_speed2 = 0;
+    FieldSums s;
     const float* mass = fluid.scalar_data("mass");
     const float* density = fluid.scalar_data("density");
+    const std::uint8_t* ghost = halo_markers(fluid);
     for (std::size_t i = 0; i < fluid.size(); ++i) {
+        if (ghost && ghost[i]) continue;
         const Vec<D> x = vector_at<D>(fluid, "position", i), v = vector_at<D>(fluid, "velocity", i);
         const double m = mass[i];
         double v2 = 0, gx = 0;
@@ -45,18 +46,39 @@ FieldStats<D> field_stats(const ParticleGroup& fluid, double rho0, const Vec<D, 
             v2 += double(v[a]) * v[a];
             gx += gravity[a] * x[a];
         }
-        max_speed2 = std::max(max_speed2, v2);
+        s.max_speed2 = std::max(s.max_speed2, v2);
         s.max_density_deviation = std::max(s.max_density_deviation, std::abs(density[i] / rho0 - 1));
-        s.kinetic_energy += 0.5 * m * v2;
-        s.potential_energy -= m * gx;
-        s.total_mass += m;
+        s.kinetic_energy.add(0.5 * m * v2);
+        s.potential_energy.add(-m * gx);
+        s.total_mass.add(m);
         ++s.fluid_count;
     }
-    s.max_speed = std::sqrt(max_speed2);
     return s;
 }
 
-template FieldStats<2> field_stats<2>(const ParticleGroup&, double, const Vec<2, double>&);
-template FieldStats<3> field_stats<3>(const ParticleGroup&, double, const Vec<3, double>&);
+std::vector<std::int64_t> FieldSums::sums() const {
+    std::vector<std::int64_t> out(integers);
+    const std::span<std::int64_t> all(out);
+    kinetic_energy.write(all.subspan(0, ExactSum::integers));
+    potential_energy.write(all.subspan(ExactSum::integers, ExactSum::integers));
+    total_mass.write(all.subspan(2 * ExactSum::integers, ExactSum::integers));
+    out.back() = fluid_count;
+    return out;
+}
+
+FieldSums FieldSums::from(std::span<const std::int64_t> sums, std::array<double, 2> maxima) {
+    if (sums.size() != std::size_t(integers)) throw RunError("FieldSums::from: wrong number of sums");
+    FieldSums s;
+    s.kinetic_energy = ExactSum::read(sums.subspan(0, ExactSum::integers));
+    s.potential_energy = ExactSum::read(sums.subspan(ExactSum::integers, ExactSum::integers));
+    s.total_mass = ExactSum::read(sums.subspan(2 * ExactSum::integers, ExactSum::integers));
+    s.fluid_count = sums.back();
+    s.max_speed2 = maxima[0];
+    s.max_density_deviation = maxima[1];
+    return s;
+}
+
+template FieldSums field_sums<2>(const ParticleGroup&, double, const Vec<2, double>&);
+template FieldSums field_sums<3>(const ParticleGroup&, double, const Vec<3, double>&);
 
 }  // namespace sphcast

@@ -1,9 +1,14 @@
 #pragma once
 // Line fits and whole-field diagnostics: the hydrostatic check fits p against depth,
 // and every run reports energies, mass and the largest density deviation.
+#include <array>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <vector>
 
+#include "sphcast/core/exact_sum.hpp"
 #include "sphcast/core/vec.hpp"
 #include "sphcast/core/particle_group.hpp"
 
@@ -38,11 +43,35 @@ struct FieldStats {
     std::size_t fluid_count;
 };
 
-// Sums over fluid particles only, using the predicted fields `velocity` and `density`
-// at t. One serial loop in index order, so the result does not depend on the thread
-// count (it does depend on the particle order, which the cell sort changes).
-// All zero for a set without fluid. Throws InputError if rho0 <= 0.
+// FieldStats in parts that add up over processes: the sums are exact, so a distributed run's
+// pieces, added as integers, give one process's figures bit for bit, in any order.
+struct FieldSums {
+    ExactSum kinetic_energy, potential_energy, total_mass;
+    std::int64_t fluid_count = 0;
+    double max_speed2 = 0, max_density_deviation = 0;
+
+    // The sums and the count as integers (they add element by element) and the two maxima.
+    static constexpr int integers = 3 * ExactSum::integers + 1;
+    std::vector<std::int64_t> sums() const;
+    std::array<double, 2> maxima() const { return {max_speed2, max_density_deviation}; }
+    static FieldSums from(std::span<const std::int64_t> sums, std::array<double, 2> maxima);
+
+    template <int D>
+    FieldStats<D> stats() const {
+        return {std::sqrt(max_speed2), max_density_deviation, kinetic_energy.value(), potential_energy.value(),
+                total_mass.value(), std::size_t(fluid_count)};
+    }
+};
+
+// Sums over the fluid particles of a group (not its ghost copies of other processes'), using
+// the predicted fields `velocity` and `density` at t. The sums are exact, so neither the
+// thread count nor the particle order changes them. All zero for a set without fluid. Throws
+// InputError if rho0 <= 0.
 template <int D>
-FieldStats<D> field_stats(const ParticleGroup& fluid, double rho0, const Vec<D, double>& gravity);
+FieldSums field_sums(const ParticleGroup& fluid, double rho0, const Vec<D, double>& gravity);
+template <int D>
+FieldStats<D> field_stats(const ParticleGroup& fluid, double rho0, const Vec<D, double>& gravity) {
+    return field_sums<D>(fluid, rho0, gravity).template stats<D>();
+}
 
 }  // namespace sphcast

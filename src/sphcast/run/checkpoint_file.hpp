@@ -12,7 +12,7 @@
 
 namespace sphcast {
 
-inline constexpr std::uint32_t checkpoint_format_version = 6;
+inline constexpr std::uint32_t checkpoint_format_version = 7;
 
 // Where checkpoint.bin's particles are: in it (parts = 0), or in `parts` part files, written
 // at step `step`; the first thing of its payload.
@@ -24,6 +24,18 @@ struct CheckpointParts {
     void archive(A& a) {
         a(parts);
         a(step);
+    }
+};
+
+// A part file's first thing: the checkpoint it belongs to and which of its parts it is.
+struct CheckpointPart {
+    CheckpointParts of;
+    std::uint32_t part = 0;
+
+    template <class A>
+    void archive(A& a) {
+        a(of);
+        a(part);
     }
 };
 

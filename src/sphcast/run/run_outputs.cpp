@@ -38,20 +38,23 @@ RunOutputs<D>::RunOutputs(const Case& c, const std::filesystem::path& dir, bool 
     : c_(c), config_(solver_config_of(c)), dir_(dir), write_files_(write_files), cavity_(cavity), series_(series_columns(c)) {}
 
 template <int D>
-void RunOutputs<D>::write(const Simulation<D>& sim, FillMonitor<D>* fill) {
-    const Particles<D>& p = sim.particles();
-    const FieldStats<D> s = field_stats<D>(p.fluid, c_.density, gravity_of<D>(c_));
+FieldSums RunOutputs<D>::fluid_sums(const Particles<D>& own) const {
+    return field_sums<D>(own.fluid, c_.density, gravity_of<D>(c_));
+}
+
+template <int D>
+void RunOutputs<D>::write(const Simulation<D>& sim, const Sums& sums, const Particles<D>* whole, FillMonitor<D>* fill) {
+    const FieldStats<D> s = sums.fluid.template stats<D>();
     const double k = mass_scale();  // 2D runs hold masses per unit thickness
-    std::vector<double> row{sim.time(), sim.last_dt(), double(sim.steps()), double(p.size()), double(s.fluid_count),
+    std::vector<double> row{sim.time(), sim.last_dt(), double(sim.steps()), sums.particles, double(s.fluid_count),
                             k * s.total_mass, k * s.kinetic_energy, k * s.potential_energy,
                             k * (s.kinetic_energy + s.potential_energy), sim.density_deviation(), s.max_speed};
     if (sim.inlet()) {
         const double injected = sim.inlet()->injected_mass();
-        row.insert(row.end(), {k * injected, k * sim.outflow_mass(), k * (injected - s.total_mass - sim.outflow_mass())});
+        row.insert(row.end(), {k * injected, k * sums.outflow_mass, k * (injected - s.total_mass - sums.outflow_mass)});
     }
     double fill_fraction = -1;
     if (fill) {
-        fill->maybe_sample(sim.time(), p, true);
         fill->record_voids(sim.time());
         fill_fraction = fill->fill_fraction();
         row.insert(row.end(), {fill_fraction, fill->metal_volume_fraction()});
@@ -61,7 +64,9 @@ void RunOutputs<D>::write(const Simulation<D>& sim, FillMonitor<D>* fill) {
     if (!write_files_) return;
     series_.write(dir_ / "series.csv");
     char name[64];
+    if (needs_particles() && !whole) throw RunError("RunOutputs::write: the snapshot's particles are missing");
     if (c_.write_png && cavity_) {
+        const Particles<D>& p = *whole;
         const std::string title = snapshot_title(sim.time(), fill_fraction);
         const PlotFrame frame = particle_frame<D>(p, picture_field_of(c_.picture_field), c_.spacing, cavity_->outlines, title,
                                                   ortho_view(c_.view_direction, c_.view_up));
@@ -76,10 +81,10 @@ void RunOutputs<D>::write(const Simulation<D>& sim, FillMonitor<D>* fill) {
             std::vector<std::string> pieces;
             for (int k = 0; k < pieces_; ++k) pieces.push_back(piece_name(snapshots_, k).filename().string());
             std::snprintf(name, sizeof name, "particles/particles_%06zu.pvtu", snapshots_);
-            write_file_atomic(dir_ / name, pvtu_document(p, pieces));
+            write_file_atomic(dir_ / name, pvtu_document(sim.particles(), pieces));
         } else {
             std::snprintf(name, sizeof name, "particles/particles_%06zu.vtu", snapshots_);
-            write_vtu(dir_ / name, p, sim.time());
+            write_vtu(dir_ / name, *whole, sim.time());
         }
         pvd_.add(sim.time(), name);
         pvd_.write(dir_ / "particles.pvd");

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sphcast/analysis/hydrostatic.hpp"
 #include "sphcast/case/case.hpp"
 #include "sphcast/output/csv.hpp"
 #include "sphcast/output/pvd.hpp"
@@ -24,9 +25,22 @@ public:
     // write_files false: the series is kept in memory only (tests, benchmarks).
     RunOutputs(const Case& c, const std::filesystem::path& dir, bool write_files, const std::optional<Cavity<D>>& cavity);
 
-    // The snapshot of the state after the latest step (fill: the fill monitor, if any, which
-    // it samples and whose voids it records).
-    void write(const Simulation<D>& sim, FillMonitor<D>* fill);
+    // The figures of a snapshot's series row that add up over the processes (sums, counts).
+    struct Sums {
+        FieldSums fluid;
+        double particles;
+        double outflow_mass;
+    };
+    // This process's part of them for the fluid (its ghost copies left out).
+    FieldSums fluid_sums(const Particles<D>& own) const;
+    // Whether write() draws or writes every particle (the picture, a whole .vtu): only then
+    // must a distributed run gather them on process 0 for a snapshot.
+    bool needs_particles() const { return (c_.write_png && cavity_) || (c_.write_vtu && pieces_ == 0); }
+    // The snapshot of the state after the latest step: sim, the run's clock, density figures
+    // and inlet (process 0's simulation in a distributed run); sums, its figures over every
+    // process; whole, every particle where needs_particles(); fill, the fill monitor if any,
+    // sampled for this time, whose voids it records.
+    void write(const Simulation<D>& sim, const Sums& sums, const Particles<D>* whole, FillMonitor<D>* fill);
     // snapshots.png from the sheet's snapshots.
     void write_sheet() const;
 

@@ -1,6 +1,7 @@
 #include "sphcast/run/runner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -123,15 +124,7 @@ public:
             check(*guard_, sim);
             particle_steps_ += dist_ ? dist_->sum(double(dist_->owned(sim.particles()))) : double(sim.particles().size());
             if (probe_) probe_->sample(sim.time(), sim.particles(), AcrossProcesses<D>(dist_));
-            if (fill_ && all_agree(fill_->due(sim.time()))) {
-                if (dist_) {
-                    std::vector<std::int64_t> sums = fill_->part_sums(sim.particles(), is_root_process());
-                    dist_->sum_in_place(sums);
-                    if (is_root_process()) fill_->sample_parts(sim.time(), sums);
-                } else {
-                    fill_->maybe_sample(sim.time(), sim.particles());
-                }
-            }
+            if (fill_ && all_agree(fill_->due(sim.time()))) sample_fill(sim, false);
             const bool full = all_agree(fill_ && c_.fill.stop_fraction > 0 && fill_->fill_fraction() >= c_.fill.stop_fraction);
             if (sim.time() >= next_output_ * (1 - 1e-12) || full) {
                 write_outputs(sim, outputs);
@@ -250,12 +243,11 @@ private:
                              "(all parts and checkpoint.bin belong together) or start the run again");
         BinaryReader in = read_checkpoint(path, c_);
         Loader loader(in);
-        std::uint64_t step = 0;
-        std::uint32_t part = 0;
-        loader(step);
-        loader(part);
-        if (step != where.step || part != k)
-            in.fail("it is not part " + std::to_string(k) + " of the checkpoint at step " + std::to_string(where.step));
+        CheckpointPart header;
+        loader(header);
+        if (header.of.step != where.step || header.of.parts != where.parts || header.part != k)
+            in.fail("it is not part " + std::to_string(k) + " of the " + std::to_string(where.parts) +
+                    "-part checkpoint at step " + std::to_string(where.step));
         state.sim.archive_part(loader);
         if (!in.at_end()) in.fail("bytes left over after the process's particles");
     }
@@ -293,6 +285,30 @@ private:
         table.write(o_.out_dir / "probes.csv");
     }
 
+    // A fill sample (collective): each process's fixed-point sums, added exactly on process 0.
+    void sample_fill(const Simulation<D>& sim, bool force) {
+        if (!dist_) return fill_->maybe_sample(sim.time(), sim.particles(), force);
+        std::vector<std::int64_t> sums = fill_->part_sums(sim.particles(), is_root_process());
+        dist_->sum_in_place(sums);
+        if (is_root_process()) fill_->sample_parts(sim.time(), sums, force);
+    }
+
+    // A snapshot's series figures over every process (collective): the exact sums and the
+    // counts add up to one process's, bit for bit, without gathering a particle.
+    typename RunOutputs<D>::Sums snapshot_sums(const Simulation<D>& sim, const RunOutputs<D>& outputs) const {
+        const FieldSums fluid = outputs.fluid_sums(sim.particles());
+        if (!dist_) return {fluid, double(sim.particles().size()), sim.outflow_mass()};
+        std::vector<std::int64_t> sums = fluid.sums();
+        sums.push_back(std::int64_t(dist_->owned(sim.particles())));
+        dist_->sum_in_place(sums);
+        const double particles = double(sums.back());
+        sums.pop_back();
+        const std::array<double, 2> most = fluid.maxima();
+        std::array<double, 2> least{-most[0], -most[1]};
+        dist_->min_in_place(least);
+        return {FieldSums::from(sums, {-least[0], -least[1]}), particles, dist_->sum(sim.outflow_mass())};
+    }
+
     // The run as one process sees it: the simulation itself, or on process 0 of a distributed
     // run its serial picture with every process's particles (collective).
     const Simulation<D>& seen(Simulation<D>& sim) {
@@ -319,23 +335,19 @@ private:
     template <class F>
     void on_every_process(F&& f) const {
         if (!dist_) return f();
-        std::string failure;
-        double kind = 0;  // 1: a failed run, 2: bad input
+        std::string failure;  // its kind, 'I' for bad input or 'R' for a failed run, then its message
         try {
             f();
         } catch (const InputError& e) {
-            failure = e.what();
-            kind = 2;
+            failure = std::string("I") + e.what();
         } catch (const std::exception& e) {
-            failure = e.what();
-            kind = 1;
+            failure = std::string("R") + e.what();
         }
-        const double first = dist_->min(kind > 0 ? double(process_rank()) : double(process_count()));
+        const double first = dist_->min(failure.empty() ? double(process_count()) : double(process_rank()));
         if (first >= process_count()) return;
-        if (process_rank() != int(first)) kind = 0;
         dist_->broadcast(failure, int(first));
-        if (dist_->max(kind) == 2) throw InputError(failure);
-        throw RunError(failure);
+        if (failure[0] == 'I') throw InputError(failure.substr(1));
+        throw RunError(failure.substr(1));
     }
 
     // The guard on every process's particles.
@@ -343,13 +355,21 @@ private:
         on_every_process([&] { guard.check(sim); });
     }
 
+    // A snapshot. A distributed run gathers the particles on process 0 only for a picture or
+    // a whole .vtu; its series row comes from reductions.
     void write_outputs(Simulation<D>& sim, RunOutputs<D>& outputs) {
         outputs.write_piece(sim);
-        const Simulation<D>& whole = seen(sim);
+        if (fill_) sample_fill(sim, true);
+        const auto sums = snapshot_sums(sim, outputs);
+        const Particles<D>* whole = nullptr;
+        if (o_.write_files && outputs.needs_particles()) {
+            if (dist_) dist_->gather(sim.particles(), gathered_);
+            whole = dist_ ? &gathered_ : &sim.particles();
+        }
         if (!is_root_process()) return;
-        outputs.write(whole, fill_ ? &*fill_ : nullptr);
+        outputs.write(sim, sums, whole, fill_ ? &*fill_ : nullptr);
         write_probes();
-        if (o_.verbose) o_.verbose("snapshot at t = " + std::to_string(whole.time()) + " s");
+        if (o_.verbose) o_.verbose("snapshot at t = " + std::to_string(sim.time()) + " s");
     }
 
     // A serial run's checkpoint holds the whole run. In a distributed one each process writes
@@ -362,11 +382,10 @@ private:
             on_every_process([&] {
                 BinaryWriter out;
                 Saver saver(out);
-                const std::uint32_t part = std::uint32_t(process_rank());
-                saver(where.step);
-                saver(part);
+                CheckpointPart header{where, std::uint32_t(process_rank())};
+                saver(header);
                 sim.archive_part(saver);
-                write_checkpoint(checkpoint_part_path(o_.out_dir, where.step, part), c_, out);
+                write_checkpoint(checkpoint_part_path(o_.out_dir, where.step, header.part), c_, out);
             });
         if (!is_root_process()) return;
         State state{sim, outputs, *this};
