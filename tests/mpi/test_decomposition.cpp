@@ -13,6 +13,7 @@
 
 #include "sphcast/case/reader.hpp"
 #include "sphcast/distributed/decomposition.hpp"
+#include "sphcast/pictures/particle_pictures.hpp"
 #include "sphcast/run/processes.hpp"
 #include "sphcast/setup/box_setup.hpp"
 #include "sphcast/setup/case_setup.hpp"
@@ -266,6 +267,42 @@ TEST(Decomposition, PeriodicChannelIsBitIdenticalToOneProcess) {
     const Comparison r = compare<2>(c, 400);
     if (rank() != 0) return;
     expect_same(r, 900u);
+}
+
+// A picture's gather brings the fields particle_frame reads and no others (no walls in 3D),
+// and the frame drawn from it is the one drawn from every field, disc for disc.
+template <int D>
+void expect_picture_gather_draws_the_same(const Case& c, PictureField field) {
+    std::unique_ptr<Distribution<D>> dist = std::make_unique<Decomposition<D>>(MPI_COMM_WORLD);
+    CaseSetup<D> split = set_up_case<D>(c, dist.get());
+    Simulation<D> sim(solver_config_of(c), std::move(split.particles), split.domain, std::move(split.inlet), {}, std::move(dist));
+    for (int k = 0; k < 5; ++k) sim.step(1e9);
+    Particles<D> all, lean;
+    sim.distribution()->gather(sim.particles(), all, GatherSelection::everything());
+    sim.distribution()->gather(sim.particles(), lean, picture_selection<D>(field));
+    if (rank() != 0) return;
+    ASSERT_GT(all.fluid.size(), 100u);
+    EXPECT_EQ(lean.fluid.size(), all.fluid.size());
+    EXPECT_EQ(lean.fluid.fields().size(), 3u) << "id, position and the field's source";
+    EXPECT_EQ(lean.wall.size(), D == 2 ? all.wall.size() : 0u);
+    const OrthoView view = ortho_view({1, 1, -1}, {0, 0, 1});
+    const PlotFrame a = particle_frame<D>(all, field, c.spacing, {}, "", view), b = particle_frame<D>(lean, field, c.spacing, {}, "", view);
+    ASSERT_EQ(a.discs.size(), b.discs.size());
+    std::size_t differing = 0;
+    for (std::size_t k = 0; k < a.discs.size(); ++k)
+        differing += a.discs[k].x != b.discs[k].x || a.discs[k].y != b.discs[k].y || a.discs[k].value != b.discs[k].value;
+    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(a.walls.size(), b.walls.size());
+    EXPECT_TRUE(a.depth == b.depth && a.shade == b.shade);
+    if (D == 2) {
+        EXPECT_GT(a.walls.size(), 100u);
+    }
+}
+
+TEST(Decomposition, PictureGatherBringsWhatTheFrameDraws) {
+    expect_picture_gather_draws_the_same<2>(read_case(root("cases/dam_break_2d.yaml"), {}), PictureField::pressure);
+    expect_picture_gather_draws_the_same<3>(read_case(root("cases/hydrostatic_3d.yaml"), {"particles.spacing=0.005"}),
+                                            PictureField::speed);
 }
 
 // After a rebalance no process holds more than 1.1 x the mean work.

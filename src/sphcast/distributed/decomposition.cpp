@@ -75,13 +75,6 @@ std::vector<Column*> kept_columns(ParticleGroup& g) {
             for (int k = 0; k < g.spec(f).components; ++k) cols.push_back(&g.column(f, k));
     return cols;
 }
-// Every column: what a gathered picture of the run shows (pressures and rates too).
-std::vector<Column*> all_columns(ParticleGroup& g) {
-    std::vector<Column*> cols;
-    for (FieldId f = 0; f < g.fields().size(); ++f)
-        for (int k = 0; k < g.spec(f).components; ++k) cols.push_back(&g.column(f, k));
-    return cols;
-}
 std::vector<Column*> named_columns(ParticleGroup& g, const FieldNames& fields) {
     std::vector<Column*> cols;
     for (const char* name : fields) {
@@ -128,13 +121,31 @@ const std::byte* unpack(const std::vector<Column*>& cols, std::size_t count, Pla
 }
 
 // `to` emptied with g's fields: its columns keep their memory if it has those fields already.
-void empty_like(const ParticleGroup& g, ParticleGroup& to) {
-    if (to.name() == g.name() && to.fields() == g.fields()) {
+void empty_like(const ParticleGroup& g, ParticleGroup& to, const std::vector<FieldSpec>& fields) {
+    if (to.name() == g.name() && to.fields() == fields) {
         to.resize(0);
         return;
     }
     to = ParticleGroup(g.name());
-    for (const FieldSpec& spec : g.fields()) to.declare(spec);
+    for (const FieldSpec& spec : fields) to.declare(spec);
+}
+void empty_like(const ParticleGroup& g, ParticleGroup& to) { empty_like(g, to, g.fields()); }
+
+// The fields of g a gather brings: all of them, or the selected ones g has and its ids.
+std::vector<FieldSpec> selected_fields(const ParticleGroup& g, const GatherSelection& only) {
+    if (only.names.empty()) return g.fields();
+    std::vector<FieldSpec> out;
+    for (const FieldSpec& f : g.fields())
+        if (f.name == "id" || std::find(only.names.begin(), only.names.end(), f.name) != only.names.end()) out.push_back(f);
+    return out;
+}
+std::vector<Column*> selected_columns(ParticleGroup& g, const std::vector<FieldSpec>& fields) {
+    std::vector<Column*> cols;
+    for (const FieldSpec& spec : fields) {
+        const FieldId f = g.id(spec.name);
+        for (int k = 0; k < spec.components; ++k) cols.push_back(&g.column(f, k));
+    }
+    return cols;
 }
 
 int mpi_count(std::size_t bytes) {
@@ -762,17 +773,18 @@ void Decomposition<D>::refresh_inlet(ParticleGroup& g, const FieldNames& fields)
 }
 
 template <int D>
-void Decomposition<D>::gather(const Particles<D>& p, Particles<D>& out) const {
+void Decomposition<D>::gather(const Particles<D>& p, Particles<D>& out, const GatherSelection& only) const {
     const int root = 0;
     ++gathers_;
-    empty_like(p.fluid, out.fluid);
-    empty_like(p.wall, out.wall);
+    const std::vector<FieldSpec> fluid_fields = selected_fields(p.fluid, only), wall_fields = selected_fields(p.wall, only);
+    empty_like(p.fluid, out.fluid, fluid_fields);
+    empty_like(p.wall, out.wall, wall_fields);
     if (rank_ == root) out.inlet = p.inlet;
     else empty_like(p.inlet, out.inlet);
     out.next_id = p.next_id;
-    auto group = [&](const ParticleGroup& from, ParticleGroup& to) {
+    auto group = [&](const ParticleGroup& from, ParticleGroup& to, const std::vector<FieldSpec>& fields) {
         ParticleGroup& g = const_cast<ParticleGroup&>(from);  // read only
-        const std::vector<Column*> cols = all_columns(g);
+        const std::vector<Column*> cols = selected_columns(g, fields);
         const std::size_t rec = record_bytes(cols);
         const std::uint8_t* halo = halo_flags(g);
         std::vector<std::uint32_t> owned;
@@ -792,9 +804,10 @@ void Decomposition<D>::gather(const Particles<D>& p, Particles<D>& out) const {
         if (rank_ == root) all.grow(std::size_t(offsets.back()));
         MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, root, comm_);
         if (rank_ != root) return;
+        gathered_bytes_ += all.size();
         const std::size_t total = rec ? all.size() / rec : 0;
         to.append(total);
-        const std::vector<Column*> into = all_columns(to);
+        const std::vector<Column*> into = selected_columns(to, fields);
         std::size_t first = 0;
         for (std::size_t q = 0; q < counts.size(); ++q) {
             const std::size_t count = rec ? std::size_t(counts[q]) / rec : 0;
@@ -809,8 +822,8 @@ void Decomposition<D>::gather(const Particles<D>& p, Particles<D>& out) const {
         Column scratch;
         for (Column* c : into) c->permute(order.data(), scratch);
     };
-    group(p.fluid, out.fluid);
-    group(p.wall, out.wall);
+    group(p.fluid, out.fluid, fluid_fields);
+    if (only.walls) group(p.wall, out.wall, wall_fields);
 }
 
 template <int D>
@@ -845,7 +858,8 @@ std::vector<std::pair<std::string, double>> Decomposition<D>::figures(const Part
             {"messages_sent_max", max(double(messages_))},
             {"bytes_sent_max", max(double(bytes_sent_))},
             {"reductions", double(collectives_)},
-            {"gathers", double(gathers_)}};
+            {"gathers", double(gathers_)},
+            {"gathered_bytes", double(gathered_bytes_)}};
 }
 
 template class Decomposition<2>;

@@ -25,9 +25,12 @@ std::vector<double> field_values(const ParticleGroup& fluid, PictureField field)
         for (std::size_t i = 0; i < v.size(); ++i) v[i] = t[i];
         return v;
     }
-    const float* pressure = fluid.scalar_data("pressure");
-    for (std::size_t i = 0; i < v.size(); ++i)
-        v[i] = field == PictureField::pressure ? 1e-3 * pressure[i] : double(norm(vector_at<D>(fluid, "velocity", i)));
+    if (field == PictureField::pressure) {
+        const float* pressure = fluid.scalar_data("pressure");
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = 1e-3 * pressure[i];
+        return v;
+    }
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = double(norm(vector_at<D>(fluid, "velocity", i)));
     return v;
 }
 

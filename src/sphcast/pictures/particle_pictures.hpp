@@ -8,12 +8,22 @@
 #include "sphcast/pictures/plot_frame.hpp"
 #include "sphcast/pictures/projection.hpp"
 #include "sphcast/core/particles.hpp"
+#include "sphcast/solver/distribution.hpp"
 
 namespace sphcast {
 
 enum class PictureField { pressure, speed, temperature };
 
 PictureField picture_field_of(const std::string& name);  // "pressure" | "speed" | "temperature"
+
+// What particle_frame reads of the particles, so that a distributed run gathers no more for a
+// picture: the melt's positions and the field's source (a gather brings the ids anyway, by
+// which the discs are painted), and in 2D the walls' positions.
+template <int D>
+GatherSelection picture_selection(PictureField field) {
+    const char* source = field == PictureField::pressure ? "pressure" : field == PictureField::speed ? "velocity" : "temperature";
+    return {{"position", source}, D == 2};
+}
 
 // Fluid particles coloured by the field, wall particles grey, the die outlines on top; in
 // 3D seen along view.direction.

@@ -38,6 +38,13 @@ RunOutputs<D>::RunOutputs(const Case& c, const std::filesystem::path& dir, bool 
     : c_(c), config_(solver_config_of(c)), dir_(dir), write_files_(write_files), cavity_(cavity), series_(series_columns(c)) {}
 
 template <int D>
+std::optional<GatherSelection> RunOutputs<D>::particles_needed() const {
+    if (c_.write_vtu && pieces_ == 0) return GatherSelection::everything();
+    if (c_.write_png && cavity_) return picture_selection<D>(picture_field_of(c_.picture_field));
+    return std::nullopt;
+}
+
+template <int D>
 FieldSums RunOutputs<D>::fluid_sums(const Particles<D>& own) const {
     return field_sums<D>(own.fluid, c_.density, gravity_of<D>(c_));
 }
@@ -64,7 +71,7 @@ void RunOutputs<D>::write(const Simulation<D>& sim, const Sums& sums, const Part
     if (!write_files_) return;
     series_.write(dir_ / "series.csv");
     char name[64];
-    if (needs_particles() && !whole) throw RunError("RunOutputs::write: the snapshot's particles are missing");
+    if (particles_needed() && !whole) throw RunError("RunOutputs::write: the snapshot's particles are missing");
     if (c_.write_png && cavity_) {
         const Particles<D>& p = *whole;
         const std::string title = snapshot_title(sim.time(), fill_fraction);
@@ -74,7 +81,7 @@ void RunOutputs<D>::write(const Simulation<D>& sim, const Sums& sums, const Part
         PictureOptions o;
         o.width_px = c_.picture_width;
         write_frame_png(dir_ / name, frame, o);
-        if (is_sheet_time(sim.time())) sheet_.push_back({p, title});
+        if (is_sheet_time(sim.time())) sheet_.push_back(frame);
     }
     if (c_.write_vtu) {
         if (pieces_ > 0) {
@@ -118,14 +125,10 @@ bool RunOutputs<D>::is_sheet_time(double t) const {
 template <int D>
 void RunOutputs<D>::write_sheet() const {
     if (sheet_.empty() || !write_files_) return;
-    std::vector<PlotFrame> frames;
-    for (const SheetShot& shot : sheet_)
-        frames.push_back(particle_frame<D>(shot.particles, picture_field_of(c_.picture_field), c_.spacing, cavity_->outlines,
-                                           shot.title, ortho_view(c_.view_direction, c_.view_up)));
     PictureOptions o;
     o.width_px = c_.picture_width;
     o.heading = c_.name + ": " + c_.picture_field;
-    write_sheet_png(dir_ / "snapshots.png", frames, 2, o);
+    write_sheet_png(dir_ / "snapshots.png", sheet_, 2, o);
 }
 
 template class RunOutputs<2>;

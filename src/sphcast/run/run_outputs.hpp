@@ -13,6 +13,7 @@
 #include "sphcast/case/case.hpp"
 #include "sphcast/output/csv.hpp"
 #include "sphcast/output/pvd.hpp"
+#include "sphcast/pictures/plot_frame.hpp"
 #include "sphcast/run/fill_monitor.hpp"
 #include "sphcast/setup/case_setup.hpp"
 #include "sphcast/solver/simulation.hpp"
@@ -33,13 +34,13 @@ public:
     };
     // This process's part of them for the fluid (its ghost copies left out).
     FieldSums fluid_sums(const Particles<D>& own) const;
-    // Whether write() draws or writes every particle (the picture, a whole .vtu): only then
-    // must a distributed run gather them on process 0 for a snapshot.
-    bool needs_particles() const { return (c_.write_png && cavity_) || (c_.write_vtu && pieces_ == 0); }
+    // What write() draws or writes of every particle (a picture, a whole .vtu), which a
+    // distributed run gathers on process 0 for a snapshot; nothing when its row is all.
+    std::optional<GatherSelection> particles_needed() const;
     // The snapshot of the state after the latest step: sim, the run's clock, density figures
     // and inlet (process 0's simulation in a distributed run); sums, its figures over every
-    // process; whole, every particle where needs_particles(); fill, the fill monitor if any,
-    // sampled for this time, whose voids it records.
+    // process; whole, every particle with the fields particles_needed() names; fill, the fill
+    // monitor if any, sampled for this time, whose voids it records.
     void write(const Simulation<D>& sim, const Sums& sums, const Particles<D>* whole, FillMonitor<D>* fill);
     // snapshots.png from the sheet's snapshots.
     void write_sheet() const;
@@ -66,28 +67,21 @@ public:
         a(pvd_);
         std::uint64_t shots = sheet_.size();
         a(shots);
-        if constexpr (A::loading) sheet_.assign(shots, SheetShot{make_particles<D>(config_), {}});
-        for (SheetShot& s : sheet_) {
-            s.particles.for_each_group([&](ParticleGroup& g) { a(g); });
-            // The melt's pressure colours the panels; a group's archive leaves derived fields out.
-            ParticleGroup& f = s.particles.fluid;
-            std::vector<float> pressure(f.scalar_data("pressure"), f.scalar_data("pressure") + f.size());
-            a(pressure);
-            if constexpr (A::loading) {
-                if (pressure.size() != f.size()) a.fail("a sheet snapshot's pressures do not match its particles");
-                std::copy(pressure.begin(), pressure.end(), f.scalar("pressure").v);
-            }
-            a(s.title);
+        if constexpr (A::loading) sheet_.assign(shots, PlotFrame{});
+        for (PlotFrame& f : sheet_) {
+            a(f.discs);
+            a(f.disc_radius);
+            a(f.shade);
+            a(f.depth);
+            a(f.walls);
+            a(f.wall_radius);
+            a(f.outlines);
+            a(f.value_label);
+            a(f.title);
         }
     }
 
 private:
-    // A sheet snapshot, kept as particles so that a resumed run can draw snapshots.png too.
-    struct SheetShot {
-        Particles<D> particles;
-        std::string title;
-    };
-
     bool is_sheet_time(double t) const;
     static std::filesystem::path piece_name(std::size_t snapshot, int rank);
     double mass_scale() const { return D == 2 ? c_.geometry_file.thickness : 1.0; }
@@ -99,7 +93,7 @@ private:
     const std::optional<Cavity<D>>& cavity_;
     CsvTable series_;
     PvdIndex pvd_;
-    std::vector<SheetShot> sheet_;
+    std::vector<PlotFrame> sheet_;  // the sheet's snapshots as drawn (the colour range and map are the defaults)
     std::size_t snapshots_ = 0;
     int rank_ = 0, pieces_ = 0;  // pieces_ > 0: the VTU snapshots come in that many pieces
 };

@@ -313,7 +313,7 @@ private:
     // run its serial picture with every process's particles (collective).
     const Simulation<D>& seen(Simulation<D>& sim) {
         if (!dist_) return sim;
-        dist_->gather(sim.particles(), gathered_);
+        dist_->gather(sim.particles(), gathered_, GatherSelection::everything());
         const double outflow_mass = dist_->sum(sim.outflow_mass());
         const double outflow_particles = dist_->sum(double(sim.outflow_particles()));
         if (!is_root_process()) return sim;
@@ -362,8 +362,8 @@ private:
         if (fill_) sample_fill(sim, true);
         const auto sums = snapshot_sums(sim, outputs);
         const Particles<D>* whole = nullptr;
-        if (o_.write_files && outputs.needs_particles()) {
-            if (dist_) dist_->gather(sim.particles(), gathered_);
+        if (const auto needed = outputs.particles_needed(); o_.write_files && needed) {
+            if (dist_) dist_->gather(sim.particles(), gathered_, *needed);
             whole = dist_ ? &gathered_ : &sim.particles();
         }
         if (!is_root_process()) return;

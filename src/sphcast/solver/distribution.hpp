@@ -21,6 +21,14 @@
 
 namespace sphcast {
 
+// What a gather brings: every field (names empty) or the named ones, and the walls or not.
+struct GatherSelection {
+    std::vector<std::string> names;
+    bool walls = true;
+
+    static GatherSelection everything() { return {}; }
+};
+
 template <int D>
 class Distribution : public Halo {
 public:
@@ -42,9 +50,10 @@ public:
     // appended, each process keeps those in its part.
     virtual void finish_step(Particles<D>& p, std::size_t spawned) = 0;
     // Collective: every process's particles (ghosts left out) into `into` on process 0, for
-    // the outputs and checkpoints, which are those of a serial run; empty groups elsewhere.
-    // `into` keeps its columns' memory where its fields are p's.
-    virtual void gather(const Particles<D>& p, Particles<D>& into) const = 0;
+    // the outputs that are those of a serial run; empty groups elsewhere. `only`: the melt and
+    // walls with only those of their fields (and their ids) travel, as a picture needs them.
+    // `into` keeps its columns' memory where its fields are the same as last time.
+    virtual void gather(const Particles<D>& p, Particles<D>& into, const GatherSelection& only) const = 0;
     // Collective: load balance and communication figures (for summary.json).
     virtual std::vector<std::pair<std::string, double>> figures(const Particles<D>& p, double wall_seconds) const = 0;
     // The particles this process computes (the inlet set counted on process 0 only): summed
