@@ -91,7 +91,8 @@ def same_bytes(a, b, name):
 
 
 PHYSICS = ["fill_fraction", "fluid_particles", "max_density_deviation", "steps", "end_time", "injected_mass",
-           "last_to_fill_x", "last_to_fill_y", "particles_outside_walls"]
+           "last_to_fill_x", "last_to_fill_y", "particles_outside_walls", "particles", "wall_particles",
+           "neighbour_spacing_mean", "neighbour_spacing_min"]
 
 with tempfile.TemporaryDirectory() as tmp:
     tmp = pathlib.Path(tmp)
@@ -248,11 +249,17 @@ with tempfile.TemporaryDirectory() as tmp:
         run(n, ["run", case, "--out", str(pieces), "--set", "output.vtu_pieces=true"] + common + short)
         snapshots = compare_pieces(tmp / "whole", pieces, n)
         same_bytes(tmp / "whole", pieces, "series.csv")
-        gathers = summary_of(pieces).get("gathers")
+        figures = summary_of(pieces)
+        gathers, melt, received = figures.get("gathers"), figures.get("fluid_particles"), figures.get("gathered_bytes")
         if gathers != 1:
             failures.append(f"vtu pieces on {n} processes: {gathers} gathers of the particles, the summary's alone expected")
+        # The summary's gather: each melt particle's id, position, velocity, mass and density (4 + 8 + 8 + 4 + 4
+        # bytes), no walls.
+        if received != 28 * melt:
+            failures.append(f"vtu pieces on {n} processes: the summary gathered {received} bytes for {melt} melt particles")
         print(f"vtu pieces on {n} processes: {snapshots} snapshots, each a .pvtu of {n} pieces that VTK reads to one "
-              f"process's particles; series.csv one process's, {gathers} gather (the summary's)")
+              f"process's particles; series.csv one process's, {gathers} gather (the summary's, {received / melt:.0f} "
+              "bytes a melt particle)")
 
     # More processes than a tiny case has particles: a clear error, not a hang.
     tiny = tmp / "tiny.yaml"

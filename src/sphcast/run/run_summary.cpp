@@ -33,20 +33,20 @@ void add_inlet_figures(const Case& c, const Simulation<D>& sim, Figures& f) {
 }  // namespace
 
 template <int D>
-Figures run_figures(const Case& c, const Simulation<D>& sim, const RunClock& clock, const std::optional<Cavity<D>>& cavity,
-                    const FillMonitor<D>* fill, ValidationProbe<D>* probe) {
+Figures run_figures(const Case& c, const Simulation<D>& sim, const RunTotals& totals, const RunClock& clock,
+                    const std::optional<Cavity<D>>& cavity, const FillMonitor<D>* fill, ValidationProbe<D>* probe) {
     Figures f;
     const Particles<D>& p = sim.particles();
     f["steps"] = double(sim.steps());
     f["end_time"] = sim.time();
     f["wall_seconds"] = clock.wall_seconds;
-    f["particles"] = double(p.size());
+    f["particles"] = totals.particles;
     f["fluid_particles"] = double(p.fluid.size());
-    f["wall_particles"] = double(p.wall.size());
+    f["wall_particles"] = totals.wall_particles;
     f["particle_steps_per_second"] = clock.particle_steps / std::max(clock.wall_seconds, 1e-9);
     f["stepping_seconds"] = clock.stepping_seconds;
     f["stepping_particle_steps_per_second"] = clock.particle_steps / std::max(clock.stepping_seconds, 1e-9);
-    f["bytes_per_particle"] = double(sim.bytes()) / double(std::max<std::size_t>(1, p.size()));
+    f["bytes_per_particle"] = totals.bytes / std::max(1.0, totals.particles);
     f["peak_memory_bytes"] = double(peak_resident_bytes());
     f["max_density_deviation"] = sim.max_density_deviation();
     f["particles_outside_walls"] = double(particles_outside_walls(c, p));
@@ -71,9 +71,9 @@ void write_summary(const std::filesystem::path& path, const Case& c, const Figur
     summary.write(path);
 }
 
-template Figures run_figures<2>(const Case&, const Simulation<2>&, const RunClock&, const std::optional<Cavity<2>>&,
-                                const FillMonitor<2>*, ValidationProbe<2>*);
-template Figures run_figures<3>(const Case&, const Simulation<3>&, const RunClock&, const std::optional<Cavity<3>>&,
-                                const FillMonitor<3>*, ValidationProbe<3>*);
+template Figures run_figures<2>(const Case&, const Simulation<2>&, const RunTotals&, const RunClock&,
+                                const std::optional<Cavity<2>>&, const FillMonitor<2>*, ValidationProbe<2>*);
+template Figures run_figures<3>(const Case&, const Simulation<3>&, const RunTotals&, const RunClock&,
+                                const std::optional<Cavity<3>>&, const FillMonitor<3>*, ValidationProbe<3>*);
 
 }  // namespace sphcast

@@ -23,9 +23,21 @@ struct RunClock {
     double stepping_seconds = 0;  // wall seconds inside the time steps: the run without its outputs and fill samples
 };
 
+// What every process holds together: the particles (melt, walls and the inlet set) and the
+// memory of their fields, cell grids and neighbour lists.
+struct RunTotals {
+    double particles = 0, wall_particles = 0, bytes = 0;
+};
+
+// The fields run_figures (and the validation probes' finish) read of the melt, which is all a
+// distributed run gathers on process 0 for them: no walls.
+inline GatherSelection summary_selection() { return {{"position", "velocity", "mass", "density"}, false}; }
+
+// sim: the run, or in a distributed run process 0's serial picture of it with every melt
+// particle's summary_selection() fields.
 template <int D>
-Figures run_figures(const Case& c, const Simulation<D>& sim, const RunClock& clock, const std::optional<Cavity<D>>& cavity,
-                    const FillMonitor<D>* fill, ValidationProbe<D>* probe);
+Figures run_figures(const Case& c, const Simulation<D>& sim, const RunTotals& totals, const RunClock& clock,
+                    const std::optional<Cavity<D>>& cavity, const FillMonitor<D>* fill, ValidationProbe<D>* probe);
 
 // summary.json: the case's name, source and dimension, the version and the figures.
 void write_summary(const std::filesystem::path& path, const Case& c, const Figures& figures);

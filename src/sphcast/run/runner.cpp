@@ -149,10 +149,11 @@ public:
         // The slowest process's steps: the others wait for it at the next reduction outside them.
         const RunClock timing{wall_before_ + seconds(), particle_steps_, dist_ ? dist_->max(stepping_seconds_) : stepping_seconds_};
         RunReport r;
+        const RunTotals totals = totals_of(sim);
         const Simulation<D>& whole = seen(sim);
         const auto balance = dist_ ? dist_->figures(sim.particles(), timing.wall_seconds) : decltype(dist_->figures(sim.particles(), 0)){};
         if (!is_root_process()) return r;
-        r.figures = run_figures<D>(c_, whole, timing, cavity_, fill_ ? &*fill_ : nullptr, probe_.get());
+        r.figures = run_figures<D>(c_, whole, totals, timing, cavity_, fill_ ? &*fill_ : nullptr, probe_.get());
         if (c_.validation.type == "stagnation") add_stagnation_figures(r.figures);
         for (const auto& [key, value] : balance) r.figures[key] = value;
         if (o_.write_files) {
@@ -309,11 +310,19 @@ private:
         return {FieldSums::from(sums, {-least[0], -least[1]}), particles, dist_->sum(sim.outflow_mass())};
     }
 
-    // The run as one process sees it: the simulation itself, or on process 0 of a distributed
-    // run its serial picture with every process's particles (collective).
+    // The run's particles and their memory over every process (collective).
+    RunTotals totals_of(const Simulation<D>& sim) const {
+        const Particles<D>& p = sim.particles();
+        if (!dist_) return {double(p.size()), double(p.wall.size()), double(sim.bytes())};
+        return {dist_->sum(double(dist_->owned(p))), dist_->sum(double(owned_count(p.wall))), dist_->sum(double(sim.bytes()))};
+    }
+
+    // The run as its summary sees it: the simulation itself, or on process 0 of a distributed
+    // run its serial picture with every process's melt, as much of it as the summary reads
+    // (collective).
     const Simulation<D>& seen(Simulation<D>& sim) {
         if (!dist_) return sim;
-        dist_->gather(sim.particles(), gathered_, GatherSelection::everything());
+        dist_->gather(sim.particles(), gathered_, summary_selection());
         const double outflow_mass = dist_->sum(sim.outflow_mass());
         const double outflow_particles = dist_->sum(double(sim.outflow_particles()));
         if (!is_root_process()) return sim;

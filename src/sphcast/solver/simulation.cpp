@@ -109,7 +109,10 @@ void Simulation<D>::step(double t_limit) {
         }
         sort_walls();
     }
-    if (dist_ && dist_->exchange(p_, scheme_->support())) sort_walls();
+    if (dist_ && dist_->exchange(p_, scheme_->support())) {
+        p_.wall.shrink_to_fit();  // a rebalance moved walls between processes: static, they need no room to grow
+        sort_walls();
+    }
     sort(nb_.fluid, p_.fluid);  // Sec. 4.2
     nb_.inlet.build(p_.inlet, scheme_->support(), domain_);  // on every process alike
     const VectorRef<D> fluid_x = vector_field<D>(p_.fluid, "position");
