@@ -5,7 +5,7 @@ cavity, the melt's mass and count exact, the same pictures, fill map and voids t
 4 processes, whose fill samples (and the thermal map's) sum the processes' parts instead of
 gathering the particles; a checkpoint written on 2 processes, in a part file a process, resumes on one,
 2 and 4 to the uninterrupted run's results (the jet's outflow too); a run with particle shifting, the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
-dam break and the 3D hydrostatic tank are the same on 2 processes; snapshots in per-process pieces
+dam break and the 3D hydrostatic tank are the same on 2 processes, bit for bit; snapshots in per-process pieces
 read back to one process's particles, and without pictures such a run gathers the particles only
 for its summary, its series.csv still one process's; too many processes for
 a case is refused with a message.
@@ -156,30 +156,29 @@ with tempfile.TemporaryDirectory() as tmp:
         figures = [k for k in one if k.startswith(prefix)]
         if len(figures) < 2:
             failures.append(f"{name} reported only {figures}")
-        # The particles are bit-identical; a figure that sums over them (the tank's fit) meets
-        # them in process order and in cell order on one process, so it may differ in the last
-        # bits. The dam break's front and height are maxima: exact.
-        exact = prefix == "dam_break_"
+        # The particles are bit-identical, and so are the figures: the dam break's front and
+        # height are maxima, the tank's height and fit exact sums (ExactSum), which do not depend
+        # on meeting the particles in process order rather than in cell order.
         for k in figures:
-            if two.get(k) is None or abs(two[k] - one[k]) > (0 if exact else 1e-9 * max(1.0, abs(one[k]))):
+            if two.get(k) != one[k]:
                 failures.append(f"{name} on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
         # The probes sample every step through reductions: only the snapshots and the summary gather.
         snapshots = len(list((tmp / f"{name}2" / "particles").glob("*.vtu")))
         if two.get("gathers") != snapshots + 1:
             failures.append(f"{name} on 2 processes: {two.get('gathers')} gathers for {snapshots} snapshots and the summary")
         print(f"{name} on 2 processes: " + ", ".join(f"{k} {two.get(k):.6g}" for k in figures[:4]) +
-              f": as on one process ({'exactly' if exact else '1e-9'}), {two.get('gathers')} gathers")
+              f": as on one process (exactly), {two.get('gathers')} gathers")
 
     # A periodic case (the Poiseuille channel, periodic along x): series.csv on 2 processes is
-    # one process's, the profile's errors too (to 1e-9: they sum over the particles in process
-    # order, in cell order on one process).
+    # one process's, the profile's errors too, exactly (an exact sum over the particles, which
+    # arrive in process order).
     flow = [str(source / "cases" / "poiseuille_2d.yaml"), "--set", "time.end=0.1", "--threads", "1", "--overwrite"]
     for n in (1, 2):
         run(n if n > 1 else 0, ["run"] + flow[:1] + ["--out", str(tmp / f"poiseuille{n}")] + flow[1:])
     same_bytes(tmp / "poiseuille1", tmp / "poiseuille2", "series.csv")
     one, two = summary_of(tmp / "poiseuille1"), summary_of(tmp / "poiseuille2")
     for k in (k for k in one if k.startswith("poiseuille_l2")):
-        if two.get(k) is None or abs(two[k] - one[k]) > 1e-9 * abs(one[k]):
+        if two.get(k) != one[k]:
             failures.append(f"poiseuille_2d on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
     print(f"poiseuille_2d (periodic) on 2 processes: L2 error {two.get('poiseuille_l2_final'):.3g} of the peak, as on one process")
 

@@ -16,15 +16,15 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
     if (n < 2) throw InputError("fit_line: needs at least 2 points, got " + std::to_string(n));
 
     // Centred sums: the uncentred normal equations lose digits when x is far from 0.
-    double mx = 0, my = 0;
-    for (std::size_t i = 0; i < n; ++i) { mx += x[i]; my += y[i]; }
-    mx /= n;
-    my /= n;
-    double sxx = 0, sxy = 0;
+    ExactSum sx, sy;
+    for (std::size_t i = 0; i < n; ++i) { sx.add(x[i]); sy.add(y[i]); }
+    const double mx = sx.value() / double(n), my = sy.value() / double(n);
+    ExactSum centred_xx, centred_xy;
     for (std::size_t i = 0; i < n; ++i) {
-        sxx += (x[i] - mx) * (x[i] - mx);
-        sxy += (x[i] - mx) * (y[i] - my);
+        centred_xx.add((x[i] - mx) * (x[i] - mx));
+        centred_xy.add((x[i] - mx) * (y[i] - my));
     }
+    const double sxx = centred_xx.value(), sxy = centred_xy.value();
     if (!(sxx > 0)) throw InputError("fit_line: all x values are equal, the slope is undefined");
     const double slope = sxy / sxx;
     return {slope, my - slope * mx};

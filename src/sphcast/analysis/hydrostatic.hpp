@@ -18,19 +18,30 @@ struct LineFit {
     double slope, intercept;
 };
 
-// Least-squares line y = slope * x + intercept.
+// Least-squares line y = slope * x + intercept, its sums exact: the same line for the points
+// in any order.
 // Throws InputError on mismatched sizes, fewer than 2 points or all x equal.
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
-// The height of a column at rest in a box tank, from its mass: the fluid rows between the side
-// walls (on the tank box's faces) fill (extent - dp) of each horizontal axis.
+// The fluid's volume at its rest density, the sum of m / rho0, exactly (in any order).
+inline ExactSum rest_volume(const ParticleGroup& fluid, double rho0) {
+    ExactSum volume;
+    const float* mass = fluid.scalar_data("mass");
+    for (std::size_t i = 0; i < fluid.size(); ++i) volume.add(mass[i] / rho0);
+    return volume;
+}
+
+// The height of a column at rest in a box tank, from its volume: the fluid rows between the
+// side walls (on the tank box's faces) fill (extent - dp) of each horizontal axis.
+template <int D, class Box>
+double column_height(double volume, const Box& tank, double dp) {
+    double area = 1;
+    for (int a = 0; a < D - 1; ++a) area *= tank.max[a] - tank.min[a] - dp;
+    return volume / area;
+}
 template <int D, class Box>
 double column_height(const ParticleGroup& fluid, double rho0, const Box& tank, double dp) {
-    double area = 1, volume = 0;
-    for (int a = 0; a < D - 1; ++a) area *= tank.max[a] - tank.min[a] - dp;
-    const float* mass = fluid.scalar_data("mass");
-    for (std::size_t i = 0; i < fluid.size(); ++i) volume += mass[i] / rho0;
-    return volume / area;
+    return column_height<D>(rest_volume(fluid, rho0).value(), tank, dp);
 }
 
 template <int D>

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sphcast/core/error.hpp"
+#include "sphcast/core/exact_sum.hpp"
 
 namespace sphcast {
 namespace {
@@ -44,12 +45,12 @@ double profile_l2_error(const std::vector<double>& y, const std::vector<double>&
         throw InputError("profile_l2_error: " + std::to_string(y.size()) + " positions but " +
                          std::to_string(u.size()) + " velocities");
     if (y.empty()) throw InputError("profile_l2_error: empty profile");
-    double sum2 = 0;
+    ExactSum sum2;  // in any order the same: a distributed run's profile arrives in process order
     for (std::size_t i = 0; i < y.size(); ++i) {
         const double e = u[i] - poiseuille_velocity(y[i], t, gap, nu, g);
-        sum2 += e * e;
+        sum2.add(e * e);
     }
-    return std::sqrt(sum2 / y.size()) / poiseuille_peak(gap, nu, g);
+    return std::sqrt(sum2.value() / double(y.size())) / poiseuille_peak(gap, nu, g);
 }
 
 }  // namespace sphcast

@@ -29,7 +29,7 @@ public:
 
     void sample(double time, const Particles<D>& p, const AcrossProcesses<D>& across) override {
         if (time < c_.start_time + 0.75 * (c_.end_time - c_.start_time)) return;
-        const double H = across.sum(column_height(p));
+        const double H = sphcast::column_height<D>(across.sum(rest_volume(p.fluid, c_.density)), tank_, c_.spacing);
         std::vector<double> band;  // (height above the floor, pressure) of the particles fitted
         const int up = D - 1;
         const VectorRef<D> x = vector_field<D>(p.fluid, "position");

@@ -10,6 +10,7 @@
 
 #include "sphcast/case/case.hpp"
 #include "sphcast/core/archive.hpp"
+#include "sphcast/core/exact_sum.hpp"
 #include "sphcast/core/particles.hpp"
 #include "sphcast/solver/distribution.hpp"
 
@@ -25,6 +26,14 @@ public:
     bool distributed() const { return dist_ != nullptr; }
     double max(double v) const { return dist_ ? dist_->max(v) : v; }
     double sum(double v) const { return dist_ ? dist_->sum(v) : v; }
+    // An exact sum over the processes: one process's sum of all the terms, bit for bit.
+    double sum(const ExactSum& s) const {
+        if (!dist_) return s.value();
+        std::vector<std::int64_t> v(ExactSum::integers);
+        s.write(v);
+        dist_->sum_in_place(v);
+        return ExactSum::read(v).value();
+    }
     // Every process's values, in process order.
     std::vector<double> concatenated(std::vector<double> v) const {
         return dist_ ? dist_->concatenated(std::span<const double>(v)) : v;
