@@ -155,7 +155,7 @@ private:
     // interior), and the reductions (the step's bounds, the sort's lattice, the run's figures).
     mutable double refresh_seconds_ = 0, reduction_seconds_ = 0;
     mutable std::size_t messages_ = 0, bytes_sent_ = 0, collectives_ = 0;  // point-to-point sends, their bytes, allreduces
-    mutable std::size_t gathers_ = 0;         // of every particle on process 0 (snapshots, the summary)
+    mutable std::size_t gathers_ = 0;         // of particles on process 0 (pictures, whole .vtu snapshots, the summary)
     mutable std::size_t gathered_bytes_ = 0;  // that process 0 received in them
     mutable std::vector<Bytes> send_bytes_, recv_bytes_;  // per process, reused every step
     // A refresh on its way: its columns, the ghosts it fills and its own buffers (several

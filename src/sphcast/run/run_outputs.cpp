@@ -8,7 +8,6 @@
 #include "sphcast/pictures/png.hpp"
 #include "sphcast/output/atomic_file.hpp"
 #include "sphcast/output/vtu.hpp"
-#include "sphcast/setup/solver_config.hpp"
 
 namespace sphcast {
 namespace {
@@ -35,7 +34,7 @@ Vec<D, double> gravity_of(const Case& c) {
 template <int D>
 RunOutputs<D>::RunOutputs(const Case& c, const std::filesystem::path& dir, bool write_files,
                           const std::optional<Cavity<D>>& cavity)
-    : c_(c), config_(solver_config_of(c)), dir_(dir), write_files_(write_files), cavity_(cavity), series_(series_columns(c)) {}
+    : c_(c), dir_(dir), write_files_(write_files), cavity_(cavity), series_(series_columns(c)) {}
 
 template <int D>
 std::optional<GatherSelection> RunOutputs<D>::particles_needed() const {

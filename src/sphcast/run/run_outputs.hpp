@@ -87,7 +87,6 @@ private:
     double mass_scale() const { return D == 2 ? c_.geometry_file.thickness : 1.0; }
 
     const Case& c_;
-    SolverConfig config_;
     std::filesystem::path dir_;
     bool write_files_;
     const std::optional<Cavity<D>>& cavity_;
