@@ -741,34 +741,31 @@ void Decomposition<D>::from_owners(int dim, const std::vector<double>& points, s
 }
 
 // The inlet set is on every process: the owner of each inlet particle's place sends its values
-// to all.
+// to all. Every process knows every inlet particle's place, so each knows which values the
+// others send, in what order: one collective moves the values alone.
 template <int D>
 void Decomposition<D>::refresh_inlet(ParticleGroup& g, const FieldNames& fields) const {
     const std::vector<Column*> cols = named_columns(g, fields);
     if (cols.empty() || g.empty()) return;
     const VectorRef<D> x = vector_field<D>(g, "position");
-    std::vector<std::uint32_t> mine;
-    for (std::size_t i = 0; i < g.size(); ++i)
-        if (owner(x[i]) == rank_) mine.push_back(std::uint32_t(i));
-    Bytes out;
-    std::memcpy(out.grow(mine.size() * sizeof(std::uint32_t)), mine.data(), mine.size() * sizeof(std::uint32_t));
-    pack(cols, mine, out);
-    const int bytes = mpi_count(out.size());
+    const std::size_t rec = record_bytes(cols);
+    std::vector<std::vector<std::uint32_t>> of(static_cast<std::size_t>(size_));
+    for (std::size_t i = 0; i < g.size(); ++i) of[std::size_t(owner(x[i]))].push_back(std::uint32_t(i));
     std::vector<int> counts(static_cast<std::size_t>(size_)), offsets(std::size_t(size_) + 1, 0);
-    Timed t{comm_seconds_, &refresh_seconds_};
-    MPI_Allgather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
-    for (int q = 0; q < size_; ++q) offsets[std::size_t(q) + 1] = offsets[std::size_t(q)] + counts[std::size_t(q)];
+    for (int q = 0; q < size_; ++q) {
+        counts[std::size_t(q)] = mpi_count(of[std::size_t(q)].size() * rec);
+        offsets[std::size_t(q) + 1] = offsets[std::size_t(q)] + counts[std::size_t(q)];
+    }
+    Bytes out;
+    pack(cols, of[std::size_t(rank_)], out);
     std::vector<std::byte> in(std::size_t(offsets.back()));
-    MPI_Allgatherv(out.data(), bytes, MPI_BYTE, in.data(), counts.data(), offsets.data(), MPI_BYTE, comm_);
-    collectives_ += 2;
-    const std::size_t rec = sizeof(std::uint32_t) + record_bytes(cols);
+    Timed t{comm_seconds_, &refresh_seconds_};
+    MPI_Allgatherv(out.data(), counts[std::size_t(rank_)], MPI_BYTE, in.data(), counts.data(), offsets.data(), MPI_BYTE, comm_);
+    ++collectives_;
     for (int q = 0; q < size_; ++q) {
         if (q == rank_) continue;
-        const std::byte* block = in.data() + offsets[std::size_t(q)];
-        const std::size_t count = std::size_t(counts[std::size_t(q)]) / rec;
-        std::vector<std::uint32_t> idx(count);
-        std::memcpy(idx.data(), block, count * sizeof(std::uint32_t));
-        unpack(cols, count, [&idx](std::size_t n) { return std::size_t(idx[n]); }, block + count * sizeof(std::uint32_t));
+        const std::vector<std::uint32_t>& idx = of[std::size_t(q)];
+        unpack(cols, idx.size(), [&idx](std::size_t n) { return std::size_t(idx[n]); }, in.data() + offsets[std::size_t(q)]);
     }
 }
 
