@@ -7,8 +7,8 @@
 // whose nearest point is beyond the support left out. The loop layer tests the distances a
 // SIMD pack at a time. Periodic axes wrap the cells and shift the pair vector.
 //
-// CellGrid is this project's NeighbourSearch (neighbours/neighbour_search.hpp): the passes
-// only call build, for_each_range, cell_of and cells_near.
+// CellGrid is this project's neighbour search: the passes only call build, for_each_range,
+// cell_of, cells_near, cells_holding and dilate.
 #include <algorithm>
 #include <array>
 #include <cmath>

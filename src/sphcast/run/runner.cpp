@@ -314,7 +314,9 @@ private:
     RunTotals totals_of(const Simulation<D>& sim) const {
         const Particles<D>& p = sim.particles();
         if (!dist_) return {double(p.size()), double(p.wall.size()), double(sim.bytes())};
-        return {dist_->sum(double(dist_->owned(p))), dist_->sum(double(owned_count(p.wall))), dist_->sum(double(sim.bytes()))};
+        std::vector<std::int64_t> totals{std::int64_t(dist_->owned(p)), std::int64_t(owned_count(p.wall)), std::int64_t(sim.bytes())};
+        dist_->sum_in_place(totals);  // one reduction
+        return {double(totals[0]), double(totals[1]), double(totals[2])};
     }
 
     // The run as its summary sees it: the simulation itself, or on process 0 of a distributed
