@@ -13,8 +13,10 @@
 #include "sphcast/analysis/hydrostatic.hpp"
 #include "sphcast/analysis/neighbour_spacing.hpp"
 #include "sphcast/analysis/poiseuille.hpp"
+#include "sphcast/case/reader.hpp"
 #include "sphcast/core/error.hpp"
 #include "sphcast/physics/flow_fields.hpp"
+#include "sphcast/run/validation_probe.hpp"
 #include "sphcast/solver/add_particles.hpp"
 
 namespace sphcast {
@@ -81,6 +83,23 @@ TEST(CompareFront, ExperimentalFrontSpeedIs1298) {
     const auto e = martin_moyce();
     const FrontMetrics m = compare_front(e, e);
     EXPECT_NEAR(m.speed_exp, 1.298, 0.002);
+}
+
+// A dam break that ends before the speed fit's window (T = 1.4 ... 3.0; a = 57.15 mm: t = 0.0756
+// ... 0.162 s) is refused before it runs, naming the key and the time it needs.
+TEST(CompareFront, RunEndingBeforeTheFitWindowIsRefusedUpFront) {
+    const std::string file = std::string(SPHCAST_SOURCE_DIR) + "/cases/dam_break_2d.yaml";
+    try {
+        make_validation_probe<2>(read_case(file, {"time.end=0.05"}));
+        ADD_FAILURE() << "a dam break ending at T = 0.93 was accepted";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("time.end"), std::string::npos) << what;
+        EXPECT_NE(what.find("at least 0.0756 s (the whole window: 0.162 s)"), std::string::npos) << what;
+        EXPECT_NE(what.find("ends at T = 0.926"), std::string::npos) << what;
+    }
+    EXPECT_NE(make_validation_probe<2>(read_case(file, {"time.end=0.08"})), nullptr);
+    EXPECT_EQ(make_validation_probe<2>(read_case(file, {"time.end=0.05", "validation.type=none"})), nullptr);
 }
 
 TEST(CompareFront, RecoversTheGateLag) {

@@ -61,8 +61,9 @@ struct FrontMetrics {
 // positive dT means the experiment lags. dT is scanned in steps of 0.001 up to 0.4 or
 // up to the largest value for which every Z_sim(T - dT) is still covered, whichever is
 // smaller. Throws InputError if no row is covered or a speed fit has fewer than 2 points.
+inline constexpr double front_fit_from = 1.4, front_fit_to = 3.0;  // the speed fit's window in T
 FrontMetrics compare_front(const std::vector<FrontSample>& sim, const std::vector<FrontSample>& experiment,
-                           double t_fit_lo = 1.4, double t_fit_hi = 3.0, double t_max = 3.0);
+                           double t_fit_lo = front_fit_from, double t_fit_hi = front_fit_to, double t_max = front_fit_to);
 
 // Reads a "T,Z" CSV with that header line and strictly increasing T. Blank lines are
 // skipped. Throws InputError naming the file and line on unreadable or bad content.

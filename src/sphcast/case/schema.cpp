@@ -390,8 +390,9 @@ std::vector<CaseKey> make_table() {
 
         {.path = "validation.type", .type = choice, .default_yaml = "none",
          .choices = {"none", "hydrostatic", "dam_break", "poiseuille", "stagnation"},
-         .doc = "Reference solution to compare against; stagnation: the first of output.probes against the "
-                "stagnation pressure rho0 U^2 / 2 of the inlet's jet, from validation.steady_from on.",
+         .doc = "Reference solution to compare against; dam_break: the front against validation.data over "
+                "T = t sqrt(2 g / a) from 1.4 to 3 (a run ending before T = 1.4 is refused); stagnation: the first of "
+                "output.probes against the stagnation pressure rho0 U^2 / 2 of the inlet's jet, from validation.steady_from on.",
          .field = SPHCAST_FIELD(c.validation.type)},
         {.path = "validation.column_width", .type = number, .default_yaml = "0",
          .min = at_least(0), .unit = "m", .doc = "Dam break: initial column width a.",

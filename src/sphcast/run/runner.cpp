@@ -77,7 +77,10 @@ template <int D>
 class CaseRun {
 public:
     // resume: continue from o.out_dir's checkpoint instead of starting at the case's start.
-    CaseRun(const Case& c, const RunOptions& o, bool resume = false) : c_(c), o_(o), resume_(resume) {}
+    // The validation probe checks its inputs (its data, whether the run reaches them) here,
+    // before a run's folder is made.
+    CaseRun(const Case& c, const RunOptions& o, bool resume = false)
+        : c_(c), o_(o), resume_(resume), probe_(make_validation_probe<D>(c)) {}
 
     RunReport run() {
         std::unique_ptr<Distribution<D>> distribution = make_distribution<D>(c_);
@@ -100,7 +103,6 @@ public:
         Simulation<D> sim(solver_config_of(c_), std::move(setup.particles), setup.domain, std::move(setup.inlet), models,
                           std::move(distribution));
         dist_ = sim.distribution();
-        probe_ = make_validation_probe<D>(c_);
         RunOutputs<D> outputs(c_, o_.out_dir, o_.write_files && is_root_process(), cavity_);
         if (dist_ && o_.write_files && c_.vtu_pieces) outputs.write_in_pieces(process_rank(), process_count());
         State state{sim, outputs, *this};
@@ -437,16 +439,21 @@ private:
     double wall_before_ = 0;   // wall-clock seconds of the run before its last resume
 };
 
-}  // namespace
-
-RunReport run_case(const Case& c, const RunOptions& o) {
+template <int D>
+RunReport start_run(const Case& c, const RunOptions& o) {
+    CaseRun<D> run(c, o);
     if (o.write_files) {
         prepare_output_folder(o.out_dir, o.overwrite);
         write_file_atomic(o.out_dir / "case.yaml", case_to_yaml(c));
     }
     if (c.threads > 0) omp_set_num_threads(c.threads);
-    if (c.dimension == 2) return CaseRun<2>(c, o).run();
-    return CaseRun<3>(c, o).run();
+    return run.run();
+}
+
+}  // namespace
+
+RunReport run_case(const Case& c, const RunOptions& o) {
+    return c.dimension == 2 ? start_run<2>(c, o) : start_run<3>(c, o);
 }
 
 RunReport resume_case(const fs::path& dir, RunOptions o, int threads) {

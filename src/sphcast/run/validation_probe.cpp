@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "sphcast/analysis/dam_break.hpp"
 #include "sphcast/analysis/hydrostatic.hpp"
@@ -12,6 +14,17 @@
 
 namespace sphcast {
 namespace {
+
+// Three significant digits; rounded up, so that a time a message suggests suffices.
+std::string three_digits(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", v);
+    return text;
+}
+std::string three_digits_up(double v) {
+    const double unit = v > 0 ? std::pow(10.0, std::floor(std::log10(v)) - 2) : 1;
+    return three_digits(v > 0 ? std::ceil(v / unit - 1e-9) * unit : v);
+}
 
 const WallBoxSpec& tank_of(const Case& c) {
     if (c.wall_boxes.empty())
@@ -89,6 +102,14 @@ public:
         : c_(c), tank_(tank_of(c)), a_(c.validation.column_width), g_(c.gravity_magnitude()) {
         if (!(a_ > 0)) throw InputError(c.source_file + ": validation.column_width must be > 0 for a dam break");
         if (c.validation.data.empty()) throw InputError(c.source_file + ": validation.data (the T,Z front CSV) is required for a dam break");
+        // A run that ends before the speed fit's window opens has no front speed to report:
+        // refused before it runs, not after.
+        const double per_T = std::sqrt(a_ / (2 * g_)), ends_at = (c.end_time - c.start_time) / per_T;
+        if (!(ends_at > front_fit_from))
+            throw InputError(c.source_file + ": key 'time.end': the dam break's front is compared with Martin & Moyce's over T = t sqrt(2 g / a) from " +
+                             three_digits(front_fit_from) + " to " + three_digits(front_fit_to) + ", but the run ends at T = " +
+                             three_digits(ends_at) + ". Set time.end to at least " + three_digits_up(c.start_time + front_fit_from * per_T) +
+                             " s (the whole window: " + three_digits_up(c.start_time + front_fit_to * per_T) + " s), or validation.type: none.");
         experiment_ = read_front_csv(c.validation.data);
         if (!c.validation.height_data.empty()) height_experiment_ = read_two_column_csv(c.validation.height_data, "tau", "H");
     }
