@@ -50,8 +50,8 @@ def at_times(rows, times):
     return out
 
 
-def by_id(path):
-    """A snapshot (.vtu or .pvtu) as VTK reads it: id -> (position, velocity, pressure, density)."""
+def by_id(path, fields=("velocity", "pressure", "density")):
+    """A snapshot (.vtu or .pvtu) as VTK reads it: id -> (position, then the fields; None: every field)."""
     import vtk
     reader = vtk.vtkXMLPUnstructuredGridReader() if str(path).endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader()
     reader.SetFileName(str(path))
@@ -59,7 +59,9 @@ def by_id(path):
     grid = reader.GetOutput()
     data = grid.GetPointData()
     ids = data.GetArray("id")
-    arrays = [data.GetArray(n) for n in ("velocity", "pressure", "density")]
+    if fields is None:
+        fields = [data.GetArrayName(k) for k in range(data.GetNumberOfArrays())]
+    arrays = [data.GetArray(n) for n in fields]
     out = {}
     for k in range(grid.GetNumberOfPoints()):
         i = int(ids.GetTuple1(k))
@@ -259,6 +261,24 @@ with tempfile.TemporaryDirectory() as tmp:
         print(f"vtu pieces on {n} processes: {snapshots} snapshots, each a .pvtu of {n} pieces that VTK reads to one "
               f"process's particles; series.csv one process's, {gathers} gather (the summary's, {received / melt:.0f} "
               "bytes a melt particle)")
+
+    # The shipped cases not run above, their first 3 ms (the 3D dam break coarser): on 2
+    # processes series.csv and every field of every particle in the last snapshot are one
+    # process's (the dies from STEP and STL with their inlets, the die that conducts heat, the
+    # 2D tank, the fluidity spiral's solidification).
+    brief = ["--set", "time.end=0.003", "--set", "time.output_times=[]", "--set", "time.output_interval=0.001",
+             "--set", "output.png=false", "--threads", "1", "--overwrite"]
+    shipped = {"dam_break_3d": ["--set", "particles.spacing=0.004", "--set", "validation.type=none"], "die_model1_3d": [],
+               "die_model1_3d_thermal": [], "die_model2_3d": [], "fluidity_2d": [], "hydrostatic_2d": []}
+    for name, extra in shipped.items():
+        for n in (1, 2):
+            run(n if n > 1 else 0, ["run", str(source / "cases" / f"{name}.yaml"), "--out", str(tmp / f"{name}{n}")] + brief + extra)
+        same_bytes(tmp / f"{name}1", tmp / f"{name}2", "series.csv")
+        last = sorted((tmp / f"{name}1" / "particles").glob("*.vtu"))[-1].name
+        one, two = by_id(tmp / f"{name}1" / "particles" / last, None), by_id(tmp / f"{name}2" / "particles" / last, None)
+        if not one or one != two:
+            failures.append(f"{name} on 2 processes: {last} holds other particles or values than on one process")
+        print(f"{name} on 2 processes: series.csv and {last} ({len(one)} particles, every field) as on one process")
 
     # More processes than a tiny case has particles: a clear error, not a hang.
     tiny = tmp / "tiny.yaml"
