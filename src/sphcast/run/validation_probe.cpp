@@ -104,7 +104,8 @@ public:
         if (c.validation.data.empty()) throw InputError(c.source_file + ": validation.data (the T,Z front CSV) is required for a dam break");
         // A run that ends before the speed fit's window opens has no front speed to report:
         // refused before it runs, not after.
-        const double per_T = std::sqrt(a_ / (2 * g_)), ends_at = (c.end_time - c.start_time) / per_T;
+        if (!(g_ > 0)) throw InputError(c.source_file + ": key 'gravity': a dam break needs gravity; give it, e.g. [0, -9.81]");
+        const double per_T = 1 / T_per_second_, ends_at = (c.end_time - c.start_time) * T_per_second_;
         if (!(ends_at > front_fit_from))
             throw InputError(c.source_file + ": key 'time.end': the dam break's front is compared with Martin & Moyce's over T = t sqrt(2 g / a) from " +
                              three_digits(front_fit_from) + " to " + three_digits(front_fit_to) + ", but the run ends at T = " +
@@ -115,7 +116,7 @@ public:
     }
 
     void sample(double time, const Particles<D>& p, const AcrossProcesses<D>& across) override {
-        const double T = (time - c_.start_time) * std::sqrt(2 * g_ / a_);
+        const double T = (time - c_.start_time) * T_per_second_;
         if (!height_experiment_.empty() && (height_.empty() || T / std::sqrt(2.0) > height_.back().T)) {
             const double h = highest(across, dam_break_height<D>(p.fluid, c_.spacing, tank_.min[0], tank_.min[D - 1], D - 1));
             if (std::isfinite(h)) height_.push_back({T / std::sqrt(2.0), h / (2 * a_)});  // tau = t sqrt(g / a), H = h / 2a
@@ -169,6 +170,7 @@ private:
     const Case& c_;
     const WallBoxSpec& tank_;
     double a_, g_;
+    double T_per_second_ = std::sqrt(2 * g_ / a_);  // Martin & Moyce's T = t sqrt(2 g / a)
     std::vector<FrontSample> experiment_, front_;
     std::vector<FrontSample> height_experiment_, height_;  // (tau, H)
 };
