@@ -64,6 +64,16 @@ inline void max_where(const PackMask& m, Pack& running, const Pack& value) {
     stdx::where(m && value > running, running) = value;
 }
 
+// a * b + c rounded once.
+inline float fma_of(float a, float b, float c) { return std::fma(a, b, c); }
+inline Pack fma_of(const Pack& a, const Pack& b, const Pack& c) {
+#if defined(__AVX512F__)
+    return Pack(_mm512_fmadd_ps(static_cast<__m512>(a), static_cast<__m512>(b), static_cast<__m512>(c)));
+#else
+    return stdx::fma(a, b, c);
+#endif
+}
+
 inline float sqrt_of(float x) { return std::sqrt(x); }
 inline Pack sqrt_of(const Pack& x) { return stdx::sqrt(x); }
 inline float max_of(float a, float b) { return a > b ? a : b; }

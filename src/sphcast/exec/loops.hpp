@@ -30,21 +30,30 @@ struct Source {
 template <class Term>
 concept NeedsKernelValue = requires { Term::needs_w; } && Term::needs_w;
 
-// The neighbours of one particle in one source group, packed: the pair vectors and
-// distances, and a copy of each source field the terms read. Candidates are tested a pack
-// at a time and the neighbours among them compressed into these buffers, so the terms then
-// run on full packs of real neighbours with contiguous loads (about 1 candidate in 5 is a
-// neighbour when cells are one support wide).
+// The neighbours of one particle in one source group, packed: the pair vectors and a copy of
+// each source field the terms read. Candidates are tested a pack at a time and the neighbours
+// among them compressed into these buffers, so the terms then run on full packs of real
+// neighbours with contiguous loads (about 1 candidate in 5 is a neighbour when cells are one
+// support wide). The distances are not staged: the terms recompute them from the pair vectors
+// in the filter's order of operations, which gives the filter's values bit for bit and saves
+// copying a column of every candidate pack that holds a neighbour.
 template <int D, int Columns>
 struct Staging {
     static constexpr int capacity = 256;  // staged neighbours before the terms run on them
     static constexpr int stride = capacity + 2 * pack_width;
     alignas(64) float x[D][stride];
-    alignas(64) float r2[stride];
     alignas(64) float column[Columns > 0 ? Columns : 1][stride];
 };
 
 namespace detail {
+
+// |x|^2 as the candidate filter computes it (gather), one fused multiply-add per axis.
+template <int D, class R>
+inline R squared_norm_as_filtered(const Vec<D, R>& x) {
+    R r2 = x[0] * x[0];
+    for (int a = 1; a < D; ++a) r2 = fma_of(x[a], x[a], r2);
+    return r2;
+}
 
 // This thread's staging buffers for `Columns` columns, shared by every gather that stages as
 // many: thread-local storage lives on each thread's stack, and one buffer per gather (there
@@ -68,7 +77,7 @@ inline void run_staged(Sums& s, std::size_t i, const Kernel& kernel, const View&
         p.j = std::size_t(k);
         p.near = lane < float(std::min(count - k, pack_width));
         for (int a = 0; a < D; ++a) p.x_ij[a] = Pack(st.x[a] + k, stdx::element_aligned);
-        p.r2 = Pack(st.r2 + k, stdx::element_aligned);
+        p.r2 = squared_norm_as_filtered<D>(p.x_ij);
         p.r = stdx::sqrt(p.r2);
         p.dw = kernel.dwdr_over_r(p.r);
         if constexpr (needs_w) p.w = kernel.value(p.r);
@@ -121,7 +130,6 @@ SPHCAST_FLATTEN void gather(Sums& s, std::size_t i, const Vec<D>& x_i, const Ker
         const int left = n - full;
         for (int k = 0; k < left; ++k) {
             for (int a = 0; a < D; ++a) st.x[a][k] = st.x[a][full + k];
-            st.r2[k] = st.r2[full + k];
             for (int c = 0; c < columns; ++c) st.column[c][k] = st.column[c][full + k];
         }
         n = left;
@@ -145,7 +153,6 @@ SPHCAST_FLATTEN void gather(Sums& s, std::size_t i, const Vec<D>& x_i, const Ker
             if (self && i >= j && i < j + 16) m &= __mmask16(~(1u << (i - j)));
             if (!m) continue;
             for (int a = 0; a < D; ++a) _mm512_storeu_ps(st.x[a] + n, _mm512_maskz_compress_ps(m, dx[a]));
-            _mm512_storeu_ps(st.r2 + n, _mm512_maskz_compress_ps(m, r2));
             for (int c = 0; c < columns; ++c)
                 _mm512_storeu_ps(st.column[c] + n, _mm512_maskz_compress_ps(m, _mm512_loadu_ps(src[c] + j)));
             n += __builtin_popcount(m);
@@ -154,14 +161,10 @@ SPHCAST_FLATTEN void gather(Sums& s, std::size_t i, const Vec<D>& x_i, const Ker
 #else
         for (std::uint32_t j = begin; j < end; ++j) {
             if (self && j == i) continue;
-            real r2 = 0, dx[D];
-            for (int a = 0; a < D; ++a) {
-                dx[a] = xs[a] - pos[a][j];
-                r2 += dx[a] * dx[a];
-            }
-            if (!(r2 < support2)) continue;
+            Vec<D> dx;
+            for (int a = 0; a < D; ++a) dx[a] = xs[a] - pos[a][j];
+            if (!(detail::squared_norm_as_filtered<D>(dx) < support2)) continue;
             for (int a = 0; a < D; ++a) st.x[a][n] = dx[a];
-            st.r2[n] = r2;
             for (int c = 0; c < columns; ++c) st.column[c][n] = src[c][j];
             if (++n >= Stage::capacity) flush_full();
         }
