@@ -6,8 +6,9 @@ cavity, the melt's mass and count exact, the same pictures, fill map and voids t
 gathering the particles; a checkpoint written on 2 processes, in a part file a process, resumes on one,
 2 and 4 to the uninterrupted run's results (the jet's outflow too); a run with particle shifting, the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
 dam break and the 3D hydrostatic tank are the same on 2 processes, bit for bit; snapshots in per-process pieces
-read back to one process's particles, and without pictures such a run gathers the particles only
-for its summary, its series.csv still one process's; too many processes for
+read back to one process's particles, and without pictures such a run gathers no particle (its
+summary comes from reductions), its series.csv still one process's; every shipped case's summary
+figures are one process's on 2; too many processes for
 a case is refused with a message.
 
 usage: cli_runs.py SPHCAST MPIEXEC SOURCE_DIR"""
@@ -92,6 +93,9 @@ def same_bytes(a, b, name):
         failures.append(f"{b / name} differs from {a / name}")
 
 
+# The summary's figures of the melt that every run reports.
+SUMMED = ["fluid_particles", "particles_outside_walls", "neighbour_spacing_mean", "neighbour_spacing_min", "paired_share",
+          "max_density_deviation", "steps", "end_time"]
 PHYSICS = ["fill_fraction", "fluid_particles", "max_density_deviation", "steps", "end_time", "injected_mass",
            "last_to_fill_x", "last_to_fill_y", "particles_outside_walls", "particles", "wall_particles",
            "neighbour_spacing_mean", "neighbour_spacing_min"]
@@ -123,10 +127,10 @@ with tempfile.TemporaryDirectory() as tmp:
             if key not in summary:
                 failures.append(f"np {n}: summary.json lacks {key}")
         # The fill samples between the snapshots (ten to one) sum each process's part of every
-        # cavity cell's metal fraction: only the snapshots and the summary gather the particles.
+        # cavity cell's metal fraction, and the summary reduces: only the snapshots gather the particles.
         snapshots = len(list((dirs[n] / "particles").glob("*.vtu")))
-        if summary.get("gathers") != snapshots + 1:
-            failures.append(f"np {n}: {summary.get('gathers')} gathers of the particles for {snapshots} snapshots and the summary")
+        if summary.get("gathers") != snapshots:
+            failures.append(f"np {n}: {summary.get('gathers')} gathers of the particles for {snapshots} snapshots")
         print(f"np {n}: melt per process {summary.get('fluid_per_process_min')}-{summary.get('fluid_per_process_max')}, "
               f"halo up to {summary.get('halo_per_process_max')}, communication {100 * summary.get('communication_share', 0):.0f} %")
         for name in ("series.csv", "voids.csv", "fill.vti", "fill_time.png", "snapshots.png"):
@@ -164,10 +168,10 @@ with tempfile.TemporaryDirectory() as tmp:
         for k in figures:
             if two.get(k) != one[k]:
                 failures.append(f"{name} on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
-        # The probes sample every step through reductions: only the snapshots and the summary gather.
+        # The probes sample every step through reductions, the summary too: only the snapshots gather.
         snapshots = len(list((tmp / f"{name}2" / "particles").glob("*.vtu")))
-        if two.get("gathers") != snapshots + 1:
-            failures.append(f"{name} on 2 processes: {two.get('gathers')} gathers for {snapshots} snapshots and the summary")
+        if two.get("gathers") != snapshots:
+            failures.append(f"{name} on 2 processes: {two.get('gathers')} gathers for {snapshots} snapshots")
         print(f"{name} on 2 processes: " + ", ".join(f"{k} {two.get(k):.6g}" for k in figures[:4]) +
               f": as on one process (exactly), {two.get('gathers')} gathers")
 
@@ -234,15 +238,15 @@ with tempfile.TemporaryDirectory() as tmp:
         if two.get(k) != one.get(k):
             failures.append(f"thermal S-channel on 2 processes: {k} = {two.get(k)}, one process {one.get(k)}")
     hot_snapshots = len(list((tmp / "hot2" / "particles").glob("*.vtu")))
-    if two.get("gathers") != hot_snapshots + 1:
-        failures.append(f"thermal S-channel on 2 processes: {two.get('gathers')} gathers for {hot_snapshots} snapshots and the summary")
+    if two.get("gathers") != hot_snapshots:
+        failures.append(f"thermal S-channel on 2 processes: {two.get('gathers')} gathers for {hot_snapshots} snapshots")
     print(f"thermal S-channel on 2 processes: lowest fill temperature {two.get('lowest_fill_temperature'):.2f} degC, "
           f"{two.get('cold_shuts'):.0f} fronts met: as on one process")
 
     # Snapshots in pieces (output.vtu_pieces): each process writes its own particles, process 0
     # a .pvtu per snapshot that particles.pvd lists; VTK reads every snapshot to one process's
-    # particles, by id, bit for bit. Without pictures a snapshot gathers nothing (the summary
-    # alone does) and its series row, from the processes' exact sums, is one process's.
+    # particles, by id, bit for bit. Without pictures a snapshot gathers nothing (nor does the summary,
+    # which reduces) and its series row, from the processes' exact sums, is one process's.
     short = ["--set", "time.end=0.01", "--set", "time.output_times=[]", "--set", "output.png=false"]
     run(0, ["run", case, "--out", str(tmp / "whole")] + common + short)
     for n in (2, 4):
@@ -251,16 +255,11 @@ with tempfile.TemporaryDirectory() as tmp:
         snapshots = compare_pieces(tmp / "whole", pieces, n)
         same_bytes(tmp / "whole", pieces, "series.csv")
         figures = summary_of(pieces)
-        gathers, melt, received = figures.get("gathers"), figures.get("fluid_particles"), figures.get("gathered_bytes")
-        if gathers != 1:
-            failures.append(f"vtu pieces on {n} processes: {gathers} gathers of the particles, the summary's alone expected")
-        # The summary's gather: each melt particle's id, position, velocity, mass and density (4 + 8 + 8 + 4 + 4
-        # bytes), no walls.
-        if received != 28 * melt:
-            failures.append(f"vtu pieces on {n} processes: the summary gathered {received} bytes for {melt} melt particles")
+        gathers, received = figures.get("gathers"), figures.get("gathered_bytes")
+        if gathers != 0 or received != 0:
+            failures.append(f"vtu pieces on {n} processes: {gathers} gathers of the particles ({received} bytes), none expected")
         print(f"vtu pieces on {n} processes: {snapshots} snapshots, each a .pvtu of {n} pieces that VTK reads to one "
-              f"process's particles; series.csv one process's, {gathers} gather (the summary's, {received / melt:.0f} "
-              "bytes a melt particle)")
+              f"process's particles; series.csv one process's, no particle gathered")
 
     # The shipped cases not run above, their first 3 ms (the 3D dam break coarser): on 2
     # processes series.csv and every field of every particle in the last snapshot are one
@@ -278,7 +277,14 @@ with tempfile.TemporaryDirectory() as tmp:
         one, two = by_id(tmp / f"{name}1" / "particles" / last, None), by_id(tmp / f"{name}2" / "particles" / last, None)
         if not one or one != two:
             failures.append(f"{name} on 2 processes: {last} holds other particles or values than on one process")
-        print(f"{name} on 2 processes: series.csv and {last} ({len(one)} particles, every field) as on one process")
+        # The summary's figures of the particles come from reductions, the nearest distances
+        # from each process's melt and the ghost copies of its neighbours': one process's.
+        first, second = summary_of(tmp / f"{name}1"), summary_of(tmp / f"{name}2")
+        for key in SUMMED + [k for k in first if k.startswith(("hydrostatic_", "injected_", "inlet_"))]:
+            if key not in first or second.get(key) != first[key]:
+                failures.append(f"{name} on 2 processes: summary {key} = {second.get(key)}, one process {first.get(key)}")
+        print(f"{name} on 2 processes: series.csv, {last} ({len(one)} particles, every field) and the summary's "
+              f"figures (nearest distance {first.get('neighbour_spacing_mean'):.6f} dp) as on one process")
 
     # More processes than a tiny case has particles: a clear error, not a hang.
     tiny = tmp / "tiny.yaml"

@@ -466,5 +466,76 @@ TEST(NeighbourSpacing, LatticeOneSpacingPairedColumnsLessThanHalf) {
     EXPECT_THROW(neighbour_spacing<3>(apart.fluid, 0), InputError);
 }
 
+// A jittered 12^3 lattice (jitter up to 0.3 dp, so some particles stand closer than dp / 2) cut
+// at x = 6 dp into two parts, each with ghost copies of the other's particles within 2 dp of
+// the cut, in another order: the parts' sums add up to the whole set's figures bit for bit, and
+// the mean is the brute-force mean of the nearest distances. Without the ghosts the parts'
+// particles by the cut lose their nearest neighbours and the mean reads otherwise.
+TEST(NeighbourSpacing, PartsWithGhostCopiesAddUpToTheWholeBitForBit) {
+    const double dp = 0.01;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+    std::vector<Vec<3>> x;
+    for (int i = 0; i < 12; ++i)
+        for (int j = 0; j < 12; ++j)
+            for (int k = 0; k < 12; ++k)
+                x.push_back({{real((i + jitter(rng)) * dp), real((j + jitter(rng)) * dp), real((k + jitter(rng)) * dp)}});
+    Particles<3> whole = empty_particles<3>();
+    for (const Vec<3>& p : x) add_fluid_particle<3>(whole, p, {}, 1, 1000);
+    const NeighbourSpacing one = neighbour_spacing<3>(whole.fluid, dp);
+
+    // Brute force: every particle's nearest distance within 2 dp, summed in long double.
+    long double sum = 0;
+    std::size_t counted = 0, paired = 0;
+    for (std::size_t a = 0; a < x.size(); ++a) {
+        double best2 = 4 * dp * dp;
+        for (std::size_t b = 0; b < x.size(); ++b) {
+            if (b == a) continue;
+            double r2 = 0;
+            for (int d = 0; d < 3; ++d) r2 = std::fma(double(x[a][d] - x[b][d]), double(x[a][d] - x[b][d]), r2);
+            best2 = std::min(best2, r2);
+        }
+        if (!(best2 < 4 * dp * dp)) continue;
+        sum += std::sqrt(best2) / dp;
+        ++counted;
+        paired += std::sqrt(best2) < 0.5 * dp;
+    }
+    EXPECT_EQ(one.counted, counted);
+    EXPECT_NEAR(one.mean, double(sum / counted), 1e-6);  // the grid's distances are float
+    EXPECT_EQ(one.paired_share, double(paired) / double(counted));
+    EXPECT_GT(one.paired_share, 0.0);
+
+    auto added = [&](bool with_ghosts) {
+        std::vector<std::int64_t> nearest(ExactSum::integers, 0);
+        NeighbourSpacingSums all;
+        for (int part = 0; part < 2; ++part) {
+            Particles<3> piece = empty_particles<3>();
+            piece.fluid.declare({"halo", FieldType::u8, 1, FieldRole::marker, false, ""});
+            for (std::size_t a = x.size(); a-- > 0;) {  // backwards: another order
+                const bool mine = (x[a][0] < real(6 * dp)) == (part == 0);
+                const bool near_cut = std::abs(double(x[a][0]) - 6 * dp) < 2.5 * dp;
+                if (!mine && !(with_ghosts && near_cut)) continue;
+                const std::size_t k = add_fluid_particle<3>(piece, x[a], {}, 1, 1000);
+                integer_field<std::uint8_t>(piece.fluid, "halo")[k] = mine ? 0 : 1;
+            }
+            const NeighbourSpacingSums s = neighbour_spacing_sums<3>(piece.fluid, dp);
+            std::vector<std::int64_t> v(ExactSum::integers);
+            s.nearest.write(v);
+            for (std::size_t k = 0; k < v.size(); ++k) nearest[k] += v[k];
+            all.min = std::min(all.min, s.min);
+            all.counted += s.counted;
+            all.paired += s.paired;
+        }
+        all.nearest = ExactSum::read(nearest);
+        return all.figures();
+    };
+    const NeighbourSpacing parts = added(true);
+    EXPECT_EQ(parts.counted, one.counted);
+    EXPECT_EQ(parts.mean, one.mean);
+    EXPECT_EQ(parts.min, one.min);
+    EXPECT_EQ(parts.paired_share, one.paired_share);
+    EXPECT_GT(std::abs(added(false).mean - one.mean), 1e-3);
+}
+
 }  // namespace
 }  // namespace sphcast

@@ -9,37 +9,45 @@
 
 namespace sphcast {
 
+NeighbourSpacing NeighbourSpacingSums::figures() const {
+    NeighbourSpacing s;
+    if (counted == 0) return s;
+    s.counted = std::size_t(counted);
+    s.mean = nearest.value() / double(counted);
+    s.min = min;
+    s.paired_share = double(paired) / double(counted);
+    return s;
+}
+
 template <int D>
-NeighbourSpacing neighbour_spacing(const ParticleGroup& fluid, double dp) {
+NeighbourSpacingSums neighbour_spacing_sums(const ParticleGroup& fluid, double dp) {
     if (!(dp > 0)) throw InputError("neighbour_spacing: the particle spacing must be positive");
     const double reach = 2 * dp;  // a particle with no neighbour this close is not counted
     ParticleGroup pts = positions_of<D>(fluid, 0, fluid.size());
     CellGrid<D> grid;
-    grid.build(pts, real(reach), Domain<D>{});
+    std::vector<std::uint32_t> order;  // the grid sorts the copy: copy k is particle order[k]
+    grid.build(pts, real(reach), Domain<D>{}, nullptr, &order);
     const VectorRef<D> x = vector_field<D>(pts, "position");
+    const std::uint8_t* ghost = halo_markers(fluid);
 
-    std::vector<double> nearest;  // [dp], of the particles with a neighbour within reach
-    nearest.reserve(pts.size());
+    NeighbourSpacingSums s;
     for (std::size_t i = 0; i < pts.size(); ++i) {
+        if (ghost && ghost[order.empty() ? i : order[i]]) continue;
         double best2 = reach * reach;
         grid.for_each_neighbour(x, x[i], [&](std::size_t j, const Vec<D>&, real r2) {
             if (j != i) best2 = std::min(best2, double(r2));
         });
-        if (best2 < reach * reach) nearest.push_back(std::sqrt(best2) / dp);
+        if (!(best2 < reach * reach)) continue;
+        const double r = std::sqrt(best2) / dp;
+        s.nearest.add(r);
+        s.min = std::min(s.min, r);
+        ++s.counted;
+        s.paired += r < 0.5;
     }
-    NeighbourSpacing s;
-    if (nearest.empty()) return s;
-    std::sort(nearest.begin(), nearest.end());  // sums in one order, whatever the particles' order
-    double sum = 0;
-    for (const double r : nearest) sum += r;
-    s.counted = nearest.size();
-    s.mean = sum / double(s.counted);
-    s.min = nearest.front();
-    s.paired_share = double(std::lower_bound(nearest.begin(), nearest.end(), 0.5) - nearest.begin()) / double(s.counted);
     return s;
 }
 
-template NeighbourSpacing neighbour_spacing<2>(const ParticleGroup&, double);
-template NeighbourSpacing neighbour_spacing<3>(const ParticleGroup&, double);
+template NeighbourSpacingSums neighbour_spacing_sums<2>(const ParticleGroup&, double);
+template NeighbourSpacingSums neighbour_spacing_sums<3>(const ParticleGroup&, double);
 
 }  // namespace sphcast

@@ -8,7 +8,10 @@
 // lowers the figures too (a splashing melt's nearest distances spread over 0.4-0.9 dp), so the
 // figures tell pairing only beside a flow that keeps its order, such as a tank at rest.
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 
+#include "sphcast/core/exact_sum.hpp"
 #include "sphcast/core/particle_group.hpp"
 
 namespace sphcast {
@@ -20,9 +23,24 @@ struct NeighbourSpacing {
     std::size_t counted = 0;  // particles with a neighbour within 2 dp (drops and sprays beyond are left out)
 };
 
-// Over the group's particles; the figures do not depend on their order. Throws InputError if
-// dp <= 0.
+// NeighbourSpacing in parts that add up over processes: an exact sum of the nearest
+// distances and counts, so the pieces of a distributed run give one process's figures bit for bit.
+struct NeighbourSpacingSums {
+    ExactSum nearest;                                          // [dp]
+    double min = std::numeric_limits<double>::infinity();     // [dp]
+    std::int64_t counted = 0, paired = 0;
+
+    NeighbourSpacing figures() const;
+};
+
+// Over the group's particles that are its own (not ghost copies of another process's), their
+// neighbours among all of its particles; the figures do not depend on the particles' order.
+// Throws InputError if dp <= 0.
 template <int D>
-NeighbourSpacing neighbour_spacing(const ParticleGroup& fluid, double dp);
+NeighbourSpacingSums neighbour_spacing_sums(const ParticleGroup& fluid, double dp);
+template <int D>
+NeighbourSpacing neighbour_spacing(const ParticleGroup& fluid, double dp) {
+    return neighbour_spacing_sums<D>(fluid, dp).figures();
+}
 
 }  // namespace sphcast

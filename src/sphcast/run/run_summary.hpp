@@ -29,15 +29,12 @@ struct RunTotals {
     double particles = 0, wall_particles = 0, bytes = 0;
 };
 
-// The fields run_figures (and the validation probes' finish) read of the melt, which is all a
-// distributed run gathers on process 0 for them: no walls.
-inline GatherSelection summary_selection() { return {{"position", "velocity", "mass", "density"}, false}; }
-
-// sim: the run, or in a distributed run process 0's serial picture of it with every melt
-// particle's summary_selection() fields.
+// The figures on every process of a distributed run, from reductions (collective): sim is
+// this process's part, the melt's nearest distances read the ghost copies of its neighbours'.
 template <int D>
-Figures run_figures(const Case& c, const Simulation<D>& sim, const RunTotals& totals, const RunClock& clock,
-                    const std::optional<Cavity<D>>& cavity, const FillMonitor<D>* fill, ValidationProbe<D>* probe);
+Figures run_figures(const Case& c, Simulation<D>& sim, const RunTotals& totals, const RunClock& clock,
+                    const std::optional<Cavity<D>>& cavity, const FillMonitor<D>* fill, ValidationProbe<D>* probe,
+                    const AcrossProcesses<D>& across);
 
 // summary.json: the case's name, source and dimension, the version and the figures.
 void write_summary(const std::filesystem::path& path, const Case& c, const Figures& figures);

@@ -152,10 +152,9 @@ public:
         const RunClock timing{wall_before_ + seconds(), particle_steps_, dist_ ? dist_->max(stepping_seconds_) : stepping_seconds_};
         RunReport r;
         const RunTotals totals = totals_of(sim);
-        const Simulation<D>& whole = seen(sim);
         const auto balance = dist_ ? dist_->figures(sim.particles(), timing.wall_seconds) : decltype(dist_->figures(sim.particles(), 0)){};
-        if (!is_root_process()) return r;
-        r.figures = run_figures<D>(c_, whole, totals, timing, cavity_, fill_ ? &*fill_ : nullptr, probe_.get());
+        r.figures = run_figures<D>(c_, sim, totals, timing, cavity_, fill_ ? &*fill_ : nullptr, probe_.get(), AcrossProcesses<D>(dist_));
+        if (!is_root_process()) return RunReport{};
         if (c_.validation.type == "stagnation") add_stagnation_figures(r.figures);
         for (const auto& [key, value] : balance) r.figures[key] = value;
         if (o_.write_files) {
@@ -321,20 +320,6 @@ private:
         return {double(totals[0]), double(totals[1]), double(totals[2])};
     }
 
-    // The run as its summary sees it: the simulation itself, or on process 0 of a distributed
-    // run its serial picture with every process's melt, as much of it as the summary reads
-    // (collective).
-    const Simulation<D>& seen(Simulation<D>& sim) {
-        if (!dist_) return sim;
-        dist_->gather(sim.particles(), gathered_, summary_selection());
-        const double outflow_mass = dist_->sum(sim.outflow_mass());
-        const double outflow_particles = dist_->sum(double(sim.outflow_particles()));
-        if (!is_root_process()) return sim;
-        if (!mirror_) mirror_.emplace(solver_config_of(c_), Particles<D>{}, Domain<D>{});
-        mirror_->mirror(sim, gathered_, outflow_mass, std::size_t(outflow_particles));
-        return *mirror_;
-    }
-
     // A figure summed over the processes, and a decision all of them share.
     double all(double v) const { return dist_ ? dist_->sum(v) : v; }
     bool all_agree(bool on_root) const {
@@ -430,8 +415,7 @@ private:
     std::unique_ptr<ValidationProbe<D>> probe_;  // validation.type, if any
     std::shared_ptr<PressureProbes<D>> probes_;  // output.probes, if any
     const Distribution<D>* dist_ = nullptr;      // on several processes
-    std::optional<Simulation<D>> mirror_;         // process 0's picture of a distributed run
-    Particles<D> gathered_;                       // the gather's memory, swapped with the picture's
+    Particles<D> gathered_;                       // the snapshots' gathers, which keep their memory
     double next_output_ = 0;
     double particle_steps_ = 0;
     double wall_seconds_ = 0;  // of the run so far, at the last checkpoint

@@ -60,11 +60,12 @@ public:
         slope_.push_back(-fit.slope);
     }
 
-    void finish(double, const Particles<D>& p, std::map<std::string, double>& f) override {
-        const double H = column_height(p), expected = c_.density * g_ * H;
-        const double bottom = mean(bottom_), slope = mean(slope_);
+    void finish(double, const Particles<D>& p, const AcrossProcesses<D>& across, std::map<std::string, double>& f) override {
+        const double H = sphcast::column_height<D>(across.sum(rest_volume(p.fluid, c_.density)), tank_, c_.spacing);
+        const double expected = c_.density * g_ * H, bottom = mean(bottom_), slope = mean(slope_);
         double vmax = 0;
         for (std::size_t i = 0; i < p.fluid.size(); ++i) vmax = std::max(vmax, double(norm(vector_at<D>(p.fluid, "velocity", i))));
+        vmax = across.max(vmax);
         f["hydrostatic_height"] = H;
         f["hydrostatic_bottom_pressure"] = bottom;
         f["hydrostatic_expected_pressure"] = expected;
@@ -84,10 +85,6 @@ private:
         for (double x : v) s += x;
         return s / double(v.size());
     }
-    double column_height(const Particles<D>& p) const {
-        return sphcast::column_height<D>(p.fluid, c_.density, tank_, c_.spacing);
-    }
-
     const Case& c_;
     const WallBoxSpec& tank_;
     double g_;
@@ -128,7 +125,7 @@ public:
         front_.push_back({T, (z + 0.5 * c_.spacing - tank_.min[0]) / a_});
     }
 
-    void finish(double, const Particles<D>&, std::map<std::string, double>& f) override {
+    void finish(double, const Particles<D>&, const AcrossProcesses<D>&, std::map<std::string, double>& f) override {
         const FrontMetrics m = compare_front(front_, experiment_);
         f["dam_break_speed_sim"] = m.speed_sim;
         f["dam_break_speed_exp"] = m.speed_exp;
@@ -195,9 +192,9 @@ public:
             if (tau >= milestones_[k] && at_milestone_[k] < 0) at_milestone_[k] = e;
     }
 
-    void finish(double time, const Particles<D>& p, std::map<std::string, double>& f) override {
+    void finish(double time, const Particles<D>& p, const AcrossProcesses<D>& across, std::map<std::string, double>& f) override {
         const double t = time - c_.start_time;
-        f["poiseuille_l2_final"] = error_at(t, p);
+        f["poiseuille_l2_final"] = error_at(t, p, across);
         f["poiseuille_l2_transient_max"] = transient_max_;
         for (std::size_t k = 0; k < std::size(milestones_); ++k)
             if (at_milestone_[k] >= 0) f["poiseuille_l2_at_" + format_tau(milestones_[k])] = at_milestone_[k];
@@ -213,7 +210,7 @@ public:
     }
 
 private:
-    double error_at(double t, const Particles<D>& p, const AcrossProcesses<D>& across = AcrossProcesses<D>{}) const {
+    double error_at(double t, const Particles<D>& p, const AcrossProcesses<D>& across) const {
         std::vector<double> profile;  // (height above the wall, velocity along the flow) of each particle
         for (std::size_t i = 0; i < p.fluid.size(); ++i) {
             profile.push_back(vector_at<D>(p.fluid, "position", i)[1] - tank_.min[1]);

@@ -25,6 +25,7 @@ public:
     explicit AcrossProcesses(const Distribution<D>* dist = nullptr) : dist_(dist) {}
     bool distributed() const { return dist_ != nullptr; }
     double max(double v) const { return dist_ ? dist_->max(v) : v; }
+    double min(double v) const { return dist_ ? dist_->min(v) : v; }
     double sum(double v) const { return dist_ ? dist_->sum(v) : v; }
     // An exact sum over the processes: one process's sum of all the terms, bit for bit.
     double sum(const ExactSum& s) const {
@@ -50,7 +51,9 @@ public:
     // Collective in a distributed run: every process samples its own particles, and every
     // process keeps the same samples.
     virtual void sample(double time, const Particles<D>& p, const AcrossProcesses<D>& across) = 0;
-    virtual void finish(double time, const Particles<D>& p, std::map<std::string, double>& figures) = 0;
+    // Collective too: p is this process's part, without ghosts.
+    virtual void finish(double time, const Particles<D>& p, const AcrossProcesses<D>& across,
+                        std::map<std::string, double>& figures) = 0;
     // Its samples in a checkpoint; each probe lists them once, in state().
     virtual void archive(Saver& a) = 0;
     virtual void archive(Loader& a) = 0;

@@ -100,7 +100,7 @@ void Simulation<D>::remove_outflow() {
 }
 
 template <int D>
-void Simulation<D>::step(double t_limit) {
+void Simulation<D>::distribute() {
     if (loaded_) {
         loaded_ = false;
         if (dist_) {
@@ -113,6 +113,11 @@ void Simulation<D>::step(double t_limit) {
         p_.wall.shrink_to_fit();  // a rebalance moved walls between processes: static, they need no room to grow
         sort_walls();
     }
+}
+
+template <int D>
+void Simulation<D>::step(double t_limit) {
+    distribute();
     sort(nb_.fluid, p_.fluid);  // Sec. 4.2
     nb_.inlet.build(p_.inlet, scheme_->support(), domain_);  // on every process alike
     const VectorRef<D> fluid_x = vector_field<D>(p_.fluid, "position");

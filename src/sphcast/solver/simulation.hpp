@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "sphcast/core/particles.hpp"
@@ -41,6 +42,20 @@ public:
 
     // Advances by one time step, never past t_limit (so outputs land on their times).
     void step(double t_limit);
+
+    // f(particles) with the melt's ghost copies of the other processes' particles within a
+    // support of this process's part, at their current places (marked by halo_markers), for
+    // figures that read neighbours across the parts' boundaries; the ghosts go again after.
+    // Collective; in a serial run simply f(particles).
+    template <class F>
+    auto with_ghosts(F&& f) {
+        distribute();
+        struct Remove {
+            Simulation& s;
+            ~Remove() { if (s.dist_) s.dist_->finish_step(s.p_, 0); }
+        } remove{*this};
+        return f(std::as_const(p_));
+    }
 
     double time() const { return time_; }
     double last_dt() const { return dt_prev_; }
@@ -111,28 +126,14 @@ public:
         }
     }
 
-    // A serial picture of a distributed run, for its outputs on one process: this simulation
-    // takes the run's clock, density figures and inlet, the outflow summed over the processes
-    // and the particles gathered from all of them, which it swaps with its earlier ones (so the
-    // next gather reuses their memory). It is not stepped.
-    void mirror(const Simulation& run, Particles<D>& gathered, double outflow_mass, std::size_t outflow_particles) {
-        std::swap(p_, gathered);
-        p_.next_id = run.p_.next_id;
-        inlet_ = run.inlet_;
-        time_ = run.time_;
-        dt_prev_ = run.dt_prev_;
-        steps_ = run.steps_;
-        density_deviation_ = run.density_deviation_;
-        max_density_deviation_ = run.max_density_deviation_;
-        outflow_mass_ = outflow_mass;
-        outflow_particles_ = outflow_particles;
-    }
-
 private:
     // After a load the walls' grid waits for the next step, and in a distributed run the
     // decomposition's start, which all processes reach together (a loading process may not
     // have the others' parts yet); parts loaded one after another are sorted once.
     void loaded() { loaded_ = true; }
+    // Every melt particle on the process that owns its place, with the ghost copies of the
+    // neighbours' melt: the start of a step (collective).
+    void distribute();
     void sort(CellGrid<D>& grid, ParticleGroup& g);
     void sort_walls();
     void remove_outflow();
