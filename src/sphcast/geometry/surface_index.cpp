@@ -55,17 +55,34 @@ RayFrame make_frame(const SurfaceMesh& mesh, const Vec3d& dir) {
         f.lo_u = std::min(f.lo_u, f.local.back()[0]); hi_u = std::max(hi_u, f.local.back()[0]);
         f.lo_v = std::min(f.lo_v, f.local.back()[1]); hi_v = std::max(hi_v, f.local.back()[1]);
     }
-    // About two cells per triangle, at most 2048 along a side.
-    const double eu = std::max(hi_u - f.lo_u, 1e-300), ev = std::max(hi_v - f.lo_v, 1e-300);
-    f.cell = std::max({std::sqrt(eu * ev / (2.0 * std::max<std::size_t>(mesh.triangles.size(), 1))), eu / 2048, ev / 2048});
-    f.nu = std::max(1, int(std::ceil(eu / f.cell)));
-    f.nv = std::max(1, int(std::ceil(ev / f.cell)));
-    f.bins = bin_triangles(std::size_t(f.nu) * f.nv, std::uint32_t(mesh.triangles.size()), [&](std::uint32_t t, auto&& put) {
-        double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+    auto extent = [&](std::uint32_t t, double& u0, double& u1, double& v0, double& v1) {
+        u0 = v0 = 1e300;
+        u1 = v1 = -1e300;
         for (std::uint32_t k : mesh.triangles[t]) {
             u0 = std::min(u0, f.local[k][0]); u1 = std::max(u1, f.local[k][0]);
             v0 = std::min(v0, f.local[k][1]); v1 = std::max(v1, f.local[k][1]);
         }
+    };
+    // Cells about as wide as the triangles' mean extent across the ray, so that a triangle
+    // lies in about four: the whole surface folds over the plane several times, and cells
+    // sized by the plane's area alone held each triangle some 25 times (54 MB of bins for
+    // die_model2 at dp = 0.75 mm). At least one cell per two triangles' share of the plane,
+    // at most 2048 along a side. Which triangles a ray tests, and so its count, stays exact.
+    const double eu = std::max(hi_u - f.lo_u, 1e-300), ev = std::max(hi_v - f.lo_v, 1e-300);
+    const std::uint32_t count = std::uint32_t(mesh.triangles.size());
+    double span = 0;
+    for (std::uint32_t t = 0; t < count; ++t) {
+        double u0, u1, v0, v1;
+        extent(t, u0, u1, v0, v1);
+        span += std::max(u1 - u0, v1 - v0);
+    }
+    span /= std::max<std::uint32_t>(count, 1);
+    f.cell = std::max({std::sqrt(eu * ev / (2.0 * std::max<std::uint32_t>(count, 1))), span, eu / 2048, ev / 2048});
+    f.nu = std::max(1, int(std::ceil(eu / f.cell)));
+    f.nv = std::max(1, int(std::ceil(ev / f.cell)));
+    f.bins = bin_triangles(std::size_t(f.nu) * f.nv, count, [&](std::uint32_t t, auto&& put) {
+        double u0, u1, v0, v1;
+        extent(t, u0, u1, v0, v1);
         const int i0 = cell_of(u0, f.lo_u, f.cell, f.nu), i1 = cell_of(u1, f.lo_u, f.cell, f.nu);
         const int j0 = cell_of(v0, f.lo_v, f.cell, f.nv), j1 = cell_of(v1, f.lo_v, f.cell, f.nv);
         for (int j = j0; j <= j1; ++j)
