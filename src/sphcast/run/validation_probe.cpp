@@ -42,7 +42,7 @@ public:
 
     void sample(double time, const Particles<D>& p, const AcrossProcesses<D>& across) override {
         if (time < c_.start_time + 0.75 * (c_.end_time - c_.start_time)) return;
-        const double H = sphcast::column_height<D>(across.sum(rest_volume(p.fluid, c_.density)), tank_, c_.spacing);
+        const double H = column_height(p, across);
         std::vector<double> band;  // (height above the floor, pressure) of the particles fitted
         const int up = D - 1;
         const VectorRef<D> x = vector_field<D>(p.fluid, "position");
@@ -61,7 +61,7 @@ public:
     }
 
     void finish(double, const Particles<D>& p, const AcrossProcesses<D>& across, std::map<std::string, double>& f) override {
-        const double H = sphcast::column_height<D>(across.sum(rest_volume(p.fluid, c_.density)), tank_, c_.spacing);
+        const double H = column_height(p, across);
         const double expected = c_.density * g_ * H, bottom = mean(bottom_), slope = mean(slope_);
         double vmax = 0;
         for (std::size_t i = 0; i < p.fluid.size(); ++i) vmax = std::max(vmax, double(norm(vector_at<D>(p.fluid, "velocity", i))));
@@ -85,6 +85,11 @@ private:
         for (double x : v) s += x;
         return s / double(v.size());
     }
+    // The column's height from the melt's rest volume over every process (an exact sum).
+    double column_height(const Particles<D>& p, const AcrossProcesses<D>& across) const {
+        return sphcast::column_height<D>(across.sum(rest_volume(p.fluid, c_.density)), tank_, c_.spacing);
+    }
+
     const Case& c_;
     const WallBoxSpec& tank_;
     double g_;
