@@ -108,6 +108,10 @@ with tempfile.TemporaryDirectory() as tmp:
     paper = [0.00715, 0.02503, 0.03934, 0.05364]
     ref = at_times(series(dirs[1]), paper)
     ref_summary = summary_of(dirs[1])
+    if not (ref_summary.get("peak_memory_bytes", 0) > 0 and ref_summary.get("peak_memory_bytes")
+            == ref_summary.get("peak_memory_bytes_max") == ref_summary.get("peak_memory_bytes_total")):
+        failures.append(f"one process: peak memory {ref_summary.get('peak_memory_bytes')}, largest "
+                        f"{ref_summary.get('peak_memory_bytes_max')}, sum {ref_summary.get('peak_memory_bytes_total')}")
     for n in (2, 4):
         rows = at_times(series(dirs[n]), paper)
         for t, a, b in zip(paper, ref, rows):
@@ -126,6 +130,11 @@ with tempfile.TemporaryDirectory() as tmp:
                     "communication_share"):
             if key not in summary:
                 failures.append(f"np {n}: summary.json lacks {key}")
+        # Memory over the processes: every process holds at least the program, so their sum
+        # exceeds the largest, which is at least process 0's.
+        peak, most, total = (summary.get(k, 0) for k in ("peak_memory_bytes", "peak_memory_bytes_max", "peak_memory_bytes_total"))
+        if not (0 < peak <= most < total <= n * most):
+            failures.append(f"np {n}: peak memory {peak}, largest process {most}, sum {total} over {n} processes")
         # The fill samples between the snapshots (ten to one) sum each process's part of every
         # cavity cell's metal fraction, and the summary reduces: only the snapshots gather the particles.
         snapshots = len(list((dirs[n] / "particles").glob("*.vtu")))

@@ -64,7 +64,12 @@ Figures run_figures(const Case& c, Simulation<D>& sim, const RunTotals& totals, 
     f["stepping_seconds"] = clock.stepping_seconds;
     f["stepping_particle_steps_per_second"] = clock.particle_steps / std::max(clock.stepping_seconds, 1e-9);
     f["bytes_per_particle"] = totals.bytes / std::max(1.0, totals.particles);
-    f["peak_memory_bytes"] = double(peak_resident_bytes());
+    // Process 0's peak (it makes the set-up and gathers the pictures), and over the processes
+    // the largest and their sum.
+    const double peak = double(peak_resident_bytes());
+    f["peak_memory_bytes"] = peak;
+    f["peak_memory_bytes_max"] = across.max(peak);
+    f["peak_memory_bytes_total"] = across.sum(peak);
     f["max_density_deviation"] = sim.max_density_deviation();
     f["particles_outside_walls"] = count(particles_outside_walls(c, p));
     f["neighbour_spacing_mean"] = spacing.mean;
