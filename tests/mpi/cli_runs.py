@@ -53,11 +53,9 @@ def at_times(rows, times):
 
 def by_id(path, fields=("velocity", "pressure", "density")):
     """A snapshot (.vtu or .pvtu) as VTK reads it: id -> (position, then the fields; None: every field)."""
-    import vtk
-    reader = vtk.vtkXMLPUnstructuredGridReader() if str(path).endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader()
-    reader.SetFileName(str(path))
-    reader.Update()
-    grid = reader.GetOutput()
+    sys.path.insert(0, str(source / "tests" / "tools"))
+    from read_vtu import read_grid  # exits on any error VTK reports
+    grid = read_grid(str(path))
     data = grid.GetPointData()
     ids = data.GetArray("id")
     if fields is None:

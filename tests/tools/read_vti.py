@@ -11,27 +11,11 @@ import sys
 
 import vtk
 
+from vtk_read import print_arrays, read
+
 
 def read_image(path):
-    reader = vtk.vtkXMLImageDataReader()
-    errors = []
-    reader.AddObserver("ErrorEvent", lambda obj, event: errors.append(event))
-    reader.SetFileName(path)
-    reader.Update()
-    if errors or reader.GetErrorCode() != 0:
-        sys.exit(f"VTK could not read {path}")
-    return reader.GetOutput()
-
-
-def values(array):
-    n = array.GetNumberOfTuples() * array.GetNumberOfComponents()
-    return " ".join(repr(array.GetValue(i)) for i in range(n))
-
-
-def print_arrays(tag, data):
-    for i in range(data.GetNumberOfArrays()):
-        a = data.GetAbstractArray(i)
-        print(tag, a.GetName(), a.GetNumberOfComponents(), values(a))
+    return read(vtk.vtkXMLImageDataReader(), path)
 
 
 if __name__ == "__main__":

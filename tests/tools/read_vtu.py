@@ -15,28 +15,12 @@ import xml.etree.ElementTree as ET
 
 import vtk
 
+from vtk_read import print_arrays, read, values
+
 
 def read_grid(path):
     # A .pvtu (a snapshot in pieces, one per process) reads as one grid.
-    reader = vtk.vtkXMLPUnstructuredGridReader() if path.endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader()
-    errors = []
-    reader.AddObserver("ErrorEvent", lambda obj, event: errors.append(event))
-    reader.SetFileName(path)
-    reader.Update()
-    if errors or reader.GetErrorCode() != 0:
-        sys.exit(f"VTK could not read {path}")
-    return reader.GetOutput()
-
-
-def values(array):
-    n = array.GetNumberOfTuples() * array.GetNumberOfComponents()
-    return " ".join(repr(array.GetValue(i)) for i in range(n))
-
-
-def print_arrays(tag, data):
-    for i in range(data.GetNumberOfArrays()):
-        a = data.GetAbstractArray(i)
-        print(tag, a.GetName(), a.GetNumberOfComponents(), values(a))
+    return read(vtk.vtkXMLPUnstructuredGridReader() if path.endswith(".pvtu") else vtk.vtkXMLUnstructuredGridReader(), path)
 
 
 def print_grid(grid):
