@@ -8,17 +8,20 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "sphcast/case/reader.hpp"
 #include "sphcast/distributed/decomposition.hpp"
+#include "sphcast/physics/flow_fields.hpp"
 #include "sphcast/pictures/particle_pictures.hpp"
 #include "sphcast/run/processes.hpp"
 #include "sphcast/setup/box_setup.hpp"
 #include "sphcast/setup/case_setup.hpp"
 #include "sphcast/setup/inlet_setup.hpp"
 #include "sphcast/setup/solver_config.hpp"
+#include "sphcast/solver/add_particles.hpp"
 #include "sphcast/solver/simulation.hpp"
 
 using namespace sphcast;
@@ -303,6 +306,50 @@ TEST(Decomposition, PictureGatherBringsWhatTheFrameDraws) {
     expect_picture_gather_draws_the_same<2>(read_case(root("cases/dam_break_2d.yaml"), {}), PictureField::pressure);
     expect_picture_gather_draws_the_same<3>(read_case(root("cases/hydrostatic_3d.yaml"), {"particles.spacing=0.005"}),
                                             PictureField::speed);
+}
+
+namespace {
+
+// within_reach against brute force: random walls round a random cloud of melt; every wall with
+// melt within reach is flagged, none whose nearest melt lies beyond 2 sqrt(D) reach, and both
+// kinds occur between (the cells are a reach wide).
+template <int D>
+void expect_within_reach_as_brute_force() {
+    Particles<D> p;
+    declare_flow_fields(p, FlowFieldOptions{});
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> melt(0.3, 0.6), wall(0.0, 1.0);
+    auto point = [&](auto& u) {
+        Vec<D> x;
+        for (int a = 0; a < D; ++a) x[a] = real(u(rng));
+        return x;
+    };
+    for (int k = 0; k < 300; ++k) add_fluid_particle<D>(p, point(melt), {}, 1, 1000);
+    for (int k = 0; k < 3000; ++k) add_wall_particle<D>(p, point(wall), 1, 1000, {}, 0);
+    const real reach = 0.05;
+    const std::vector<char> near = within_reach<D>(p.wall, p.fluid, reach);
+    const VectorRef<D> xf = vector_field<D>(p.fluid, "position"), xw = vector_field<D>(p.wall, "position");
+    std::size_t flagged = 0, missed = 0, too_far = 0, far_flagged = 0;
+    for (std::size_t i = 0; i < p.wall.size(); ++i) {
+        double nearest = 1e9;
+        for (std::size_t j = 0; j < p.fluid.size(); ++j) nearest = std::min(nearest, double(norm(xw[i] - xf[j])));
+        flagged += near[i] != 0;
+        missed += nearest < reach && !near[i];
+        too_far += nearest > 2 * std::sqrt(double(D)) * reach && near[i];
+        far_flagged += nearest > reach && near[i];
+    }
+    EXPECT_EQ(missed, 0u);
+    EXPECT_EQ(too_far, 0u);
+    EXPECT_GT(far_flagged, 0u);                 // the cells' corners reach further
+    EXPECT_GT(flagged, p.wall.size() / 20);     // the melt's box is some of the walls' volume
+    EXPECT_LT(flagged, p.wall.size() / 2);
+}
+
+}  // namespace
+
+TEST(Decomposition, WallsWithinReachOfTheMeltAsBruteForce) {
+    expect_within_reach_as_brute_force<2>();
+    expect_within_reach_as_brute_force<3>();
 }
 
 // After a rebalance no process holds more than 1.1 x the mean work.

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -270,10 +271,76 @@ void Decomposition<D>::broadcast(std::string& bytes, int from) const {
     collectives_ += 2;
 }
 
+template <int D>
+std::vector<char> within_reach(const ParticleGroup& targets, const ParticleGroup& sources, real reach) {
+    std::vector<char> near(targets.size(), 0);
+    if (targets.empty() || sources.empty() || !(reach > 0)) return near;
+    const VectorRef<D> xs = vector_field<D>(sources, "position"), xt = vector_field<D>(targets, "position");
+    Vec<D, double> lo, hi;
+    for (int a = 0; a < D; ++a) lo[a] = hi[a] = xs.c[a][0];
+    for (std::size_t j = 0; j < sources.size(); ++j)
+        for (int a = 0; a < D; ++a) {
+            lo[a] = std::min(lo[a], double(xs.c[a][j]));
+            hi[a] = std::max(hi[a], double(xs.c[a][j]));
+        }
+    // Cells of `reach` over the sources' box and one cell round it, wider if they would be
+    // more than 2^24 (a byte each).
+    double cell = reach;
+    auto cells = [&] {
+        double n = 1;
+        for (int a = 0; a < D; ++a) n *= std::floor((hi[a] - lo[a]) / cell) + 3;
+        return n;
+    };
+    while (cells() > double(1 << 24)) cell *= 1.25;
+    std::array<long, D> dims{};
+    for (int a = 0; a < D; ++a) dims[a] = long(std::floor((hi[a] - lo[a]) / cell)) + 3;
+    auto coords = [&](const VectorRef<D>& x, std::size_t i, std::array<long, D>& c) {
+        bool inside = true;
+        for (int a = 0; a < D; ++a) {
+            c[a] = long(std::floor((double(x.c[a][i]) - lo[a]) / cell)) + 1;
+            inside = inside && c[a] >= 0 && c[a] < dims[a];
+        }
+        return inside;
+    };
+    auto index = [&](const std::array<long, D>& c) {
+        long k = 0;
+        for (int a = D - 1; a >= 0; --a) k = k * dims[a] + c[a];
+        return std::size_t(k);
+    };
+    std::size_t total = 1;
+    for (int a = 0; a < D; ++a) total *= std::size_t(dims[a]);
+    std::vector<char> marked(total, 0);
+    std::array<long, D> c{}, n{};
+    for (std::size_t j = 0; j < sources.size(); ++j) {
+        coords(xs, j, c);
+        for (int k = 0; k < (D == 2 ? 9 : 27); ++k) {  // the cell and its 3^D - 1 neighbours
+            for (int a = 0, r = k; a < D; ++a, r /= 3) n[a] = c[a] + r % 3 - 1;
+            marked[index(n)] = 1;
+        }
+    }
+    for (std::size_t i = 0; i < targets.size(); ++i) near[i] = coords(xt, i, c) && marked[index(c)];
+    return near;
+}
+
+template <int D>
+std::vector<char> Decomposition<D>::walls_near_melt(const Particles<D>& p) const {
+    return within_reach<D>(p.wall, p.fluid, support_);
+}
+
+template <int D>
+float Decomposition<D>::wall_weight(bool near_melt) const {
+    return float(cost_scale_ * (near_melt ? options_.near_wall_weight : options_.wall_weight));
+}
+
 // The melt and the walls this process owns, weighted.
 template <int D>
 double Decomposition<D>::work(const Particles<D>& p) const {
-    return cost_scale_ * (double(owned_count(p.fluid)) + options_.wall_weight * double(owned_count(p.wall)));
+    const std::vector<char> near = walls_near_melt(p);
+    const std::uint8_t* halo = integer_field<std::uint8_t>(p.wall, "halo");
+    double walls = 0;
+    for (std::size_t i = 0; i < p.wall.size(); ++i)
+        if (!halo[i]) walls += near[i] ? options_.near_wall_weight : options_.wall_weight;
+    return cost_scale_ * (double(owned_count(p.fluid)) + walls);
 }
 
 template <int D>
@@ -288,22 +355,22 @@ double Decomposition<D>::work_imbalance(const Particles<D>& p) const {
 }
 
 template <int D>
-void Decomposition<D>::partition(const Particles<D>& p) {
+void Decomposition<D>::partition(const Particles<D>& p, const std::vector<char>& walls_near_melt) {
     Objects o;
     o.dim = D;
-    auto add = [&](const ParticleGroup& g, float weight) {
+    auto add = [&](const ParticleGroup& g, auto weight) {
         const VectorRef<D> x = vector_field<D>(g, "position");
         const std::uint32_t* id = integer_field<std::uint32_t>(g, "id");
         const std::uint8_t* halo = integer_field<std::uint8_t>(g, "halo");
         for (std::size_t i = 0; i < g.size(); ++i) {
             if (halo[i]) continue;
             for (int a = 0; a < D; ++a) o.x.push_back(x.c[a][i]);
-            o.weight.push_back(weight);
+            o.weight.push_back(weight(i));
             o.id.push_back(id[i]);
         }
     };
-    add(p.fluid, float(cost_scale_));
-    add(p.wall, float(cost_scale_ * options_.wall_weight));
+    add(p.fluid, [&](std::size_t) { return float(cost_scale_); });
+    add(p.wall, [&](std::size_t i) { return wall_weight(walls_near_melt[i] != 0); });
     Zoltan_Set_Num_Obj_Fn(zz_, object_count, &o);
     Zoltan_Set_Obj_List_Fn(zz_, object_list, &o);
     Zoltan_Set_Num_Geom_Fn(zz_, geometry_dimension, &o);
@@ -519,13 +586,14 @@ void Decomposition<D>::drop_ghosts(ParticleGroup& g, GroupHalo& h) {
 template <int D>
 void Decomposition<D>::start(Particles<D>& p, real support, const Domain<D>& domain) {
     domain_ = domain;
+    support_ = support;
     const double here = double(p.fluid.size() + p.wall.size());
     // The set-up on process 0 alone (run/processes.hpp), or particles anywhere (the parts of
     // a distributed checkpoint): each goes to the process whose box holds it.
     const bool from_root = max(rank_ == 0 ? 0.0 : here) == 0;
     const double total = sum(here);
     wall_lattice_ = whole_lattice(p.wall);  // the serial one
-    partition(p);
+    partition(p, walls_near_melt(p));
     if (from_root) {
         scatter_from_root(p.fluid);
         scatter_from_root(p.wall);
@@ -544,9 +612,11 @@ void Decomposition<D>::start(Particles<D>& p, real support, const Domain<D>& dom
 
 template <int D>
 void Decomposition<D>::rebalance(Particles<D>& p, real support) {
-    drop_ghosts(p.fluid, fluid_halo_);
+    support_ = support;
     drop_ghosts(p.wall, wall_halo_);
-    partition(p);
+    const std::vector<char> near = walls_near_melt(p);  // of the melt's ghosts too
+    drop_ghosts(p.fluid, fluid_halo_);
+    partition(p, near);
     migrate(p.wall);
     migrate(p.fluid);
     build_halo(p.wall, wall_halo_, support);
@@ -861,5 +931,7 @@ std::vector<std::pair<std::string, double>> Decomposition<D>::figures(const Part
 
 template class Decomposition<2>;
 template class Decomposition<3>;
+template std::vector<char> within_reach<2>(const ParticleGroup&, const ParticleGroup&, real);
+template std::vector<char> within_reach<3>(const ParticleGroup&, const ParticleGroup&, real);
 
 }  // namespace sphcast

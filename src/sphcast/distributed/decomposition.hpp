@@ -9,9 +9,10 @@
 // the sort (neighbours/cell_grid.hpp) each owned particle sums its neighbours in the order a
 // serial run does: the results are bit-identical to one process, whatever the split.
 //
-// The partition is weighted by each particle's work (melt 1, walls wall_weight: most lie far
-// from the melt and skip every pass), scaled on each process by what its particles were
-// measured to cost, and redone when the busiest process exceeds the mean by `imbalance`.
+// The partition is weighted by each particle's neighbour work (melt 1; walls with melt within
+// a support near_wall_weight, for their pressure, no-slip and strain-rate gathers; the other
+// walls wall_weight, as they skip every pass), scaled on each process by what its particles
+// were measured to cost, and redone when the busiest process exceeds the mean by `imbalance`.
 #include <mpi.h>
 
 #include <cstddef>
@@ -24,6 +25,12 @@
 struct Zoltan_Struct;
 
 namespace sphcast {
+
+// Flags the owned particles of `targets` that may have a particle of `sources` (owned or
+// ghost) within `reach`: every one that has is flagged, and none whose sources all lie farther
+// than 2 sqrt(D) reach (cells of at least `reach` over the sources' box, dilated by one cell).
+template <int D>
+std::vector<char> within_reach(const ParticleGroup& targets, const ParticleGroup& sources, real reach);
 
 // A message buffer kept from step to step: it grows without zeroing, so once it has its size a
 // step's messages cost no allocation (nor the page faults of fresh memory).
@@ -47,7 +54,11 @@ struct DecompositionOptions {
     // weights (so melt by the walls, or walls by the melt, weigh what they cost). Off: the
     // counts alone, melt 1 and walls wall_weight.
     bool measured_cost = true;
-    double wall_weight = 0.05;  // a wall particle's work against a melt particle's: most walls lie far from the melt and skip every pass
+    // A wall particle's work against a melt particle's: with melt within a support (its share of
+    // a step's time in the 3D dam break, per particle: 0.5) and without (sorted once; its weight
+    // keeps the walls' memory spread).
+    double near_wall_weight = 0.5;
+    double wall_weight = 0.02;
     // Ghost refreshes posted before a pass and awaited after its interior particles (false:
     // each refresh completes before the pass starts).
     bool overlap = true;
@@ -98,7 +109,7 @@ public:
     MPI_Comm comm() const { return comm_; }
     // The process whose box holds x.
     int owner(const Vec<D>& x) const;
-    // Max over mean of the work (melt + wall_weight x walls, scaled by the measured cost) the
+    // Max over mean of the work (melt and weighted walls, scaled by the measured cost) the
     // processes own now, minus 1.
     double work_imbalance(const Particles<D>& p) const;
     // Collective: the figures of the run so far.
@@ -119,7 +130,8 @@ private:
         void clear();
     };
 
-    void partition(const Particles<D>& p);
+    void partition(const Particles<D>& p, const std::vector<char>& walls_near_melt);
+    std::vector<char> walls_near_melt(const Particles<D>& p) const;
     void scatter_from_root(ParticleGroup& g);
     CellLattice<D> whole_lattice(const ParticleGroup& g) const;  // collective: the box and count over the processes
     void migrate(ParticleGroup& g);
@@ -135,6 +147,7 @@ private:
     const GroupHalo* halo_of(const ParticleGroup& g) const;
     double reduce(double v, MPI_Op op) const;
     double work(const Particles<D>& p) const;
+    float wall_weight(bool near_melt) const;
 
     MPI_Comm comm_;
     int rank_ = 0, size_ = 1;
@@ -144,6 +157,7 @@ private:
     GroupHalo fluid_halo_, wall_halo_;
     CellLattice<D> wall_lattice_{};
     Domain<D> domain_{};  // its periodic axes: ghosts also go to the processes by a particle's images
+    real support_ = 0;    // the kernel's, for the walls near the melt
     std::size_t rebalances_ = 0;
     int steps_since_check_ = 0;
     double cost_scale_ = 1;                       // this process's cost per unit of counted work, over the mean
