@@ -6,7 +6,8 @@ cavity, the melt's mass and count exact, the same pictures, fill map and voids t
 gathering the particles; a checkpoint written on 2 processes, in a part file a process, resumes on one,
 2 and 4 to the uninterrupted run's results (the jet's outflow too); a run with particle shifting, the jet's pressure probe, the periodic Poiseuille channel and the validation figures of the 2D
 dam break and the 3D hydrostatic tank are the same on 2 processes, bit for bit; snapshots in per-process pieces
-read back to one process's particles, and without pictures such a run gathers no particle (its
+(the default under mpirun; the S-channel's main runs gather them into one .vtu, byte for byte a serial
+run's) read back to one process's particles, and without pictures such a run gathers no particle (its
 summary comes from reductions), its series.csv still one process's; every shipped case's summary
 figures are one process's on 2; too many processes for
 a case is refused with a message.
@@ -86,6 +87,12 @@ def compare_pieces(whole, pieces, processes):
     return len(files)
 
 
+def snapshots_of(d):
+    """The snapshots particles.pvd lists, as paths: .vtu files (one process, or gathered) or .pvtu (in pieces)."""
+    import xml.etree.ElementTree as ET
+    return [d / ds.get("file") for ds in ET.parse(d / "particles.pvd").getroot().iter("DataSet")]
+
+
 def same_bytes(a, b, name):
     if (a / name).read_bytes() != (b / name).read_bytes():
         failures.append(f"{b / name} differs from {a / name}")
@@ -102,7 +109,7 @@ with tempfile.TemporaryDirectory() as tmp:
     tmp = pathlib.Path(tmp)
     dirs = {n: tmp / f"np{n}" for n in (1, 2, 4)}
     for n, d in dirs.items():
-        run(n if n > 1 else 0, ["run", case, "--out", str(d)] + common)
+        run(n if n > 1 else 0, ["run", case, "--out", str(d), "--set", "output.vtu_pieces=false"] + common)
     paper = [0.00715, 0.02503, 0.03934, 0.05364]
     ref = at_times(series(dirs[1]), paper)
     ref_summary = summary_of(dirs[1])
@@ -135,8 +142,8 @@ with tempfile.TemporaryDirectory() as tmp:
             failures.append(f"np {n}: peak memory {peak}, largest process {most}, sum {total} over {n} processes")
         # The fill samples between the snapshots (ten to one) sum each process's part of every
         # cavity cell's metal fraction, and the summary reduces: only the snapshots gather the particles.
-        snapshots = len(list((dirs[n] / "particles").glob("*.vtu")))
-        if summary.get("gathers") != snapshots:
+        snapshots = len(snapshots_of(dirs[n]))
+        if summary.get("gathers") != snapshots or not all(f.suffix == ".vtu" for f in snapshots_of(dirs[n])):
             failures.append(f"np {n}: {summary.get('gathers')} gathers of the particles for {snapshots} snapshots")
         print(f"np {n}: melt per process {summary.get('fluid_per_process_min')}-{summary.get('fluid_per_process_max')}, "
               f"halo up to {summary.get('halo_per_process_max')}, communication {100 * summary.get('communication_share', 0):.0f} %")
@@ -147,7 +154,7 @@ with tempfile.TemporaryDirectory() as tmp:
     # 2 and on 4: the uninterrupted 2-process run's results.
     for resume_np in (0, 2, 4):
         cp = tmp / f"cp{resume_np}"
-        run(2, ["run", case, "--out", str(cp), "--stop-after-steps", "2500"] + common)
+        run(2, ["run", case, "--out", str(cp), "--set", "output.vtu_pieces=false", "--stop-after-steps", "2500"] + common)
         parts = sorted(p.name for p in cp.glob("checkpoint.step*.part*.bin"))
         if len(parts) != 2:
             failures.append(f"a checkpoint on 2 processes left the part files {parts}")
@@ -176,8 +183,9 @@ with tempfile.TemporaryDirectory() as tmp:
             if two.get(k) != one[k]:
                 failures.append(f"{name} on 2 processes: {k} = {two.get(k)}, one process {one[k]}")
         # The probes sample every step through reductions, the summary too: only the snapshots gather.
-        snapshots = len(list((tmp / f"{name}2" / "particles").glob("*.vtu")))
-        if two.get("gathers") != snapshots:
+        # Under mpirun the snapshots come in pieces (output.vtu_pieces), gathering nothing.
+        snapshots = snapshots_of(tmp / f"{name}2")
+        if two.get("gathers") != 0 or not snapshots or not all(f.suffix == ".pvtu" for f in snapshots):
             failures.append(f"{name} on 2 processes: {two.get('gathers')} gathers for {snapshots} snapshots")
         print(f"{name} on 2 processes: " + ", ".join(f"{k} {two.get(k):.6g}" for k in figures[:4]) +
               f": as on one process (exactly), {two.get('gathers')} gathers")
@@ -244,7 +252,7 @@ with tempfile.TemporaryDirectory() as tmp:
     for k in ("lowest_fill_temperature", "filled_above_liquidus", "cold_shuts"):
         if two.get(k) != one.get(k):
             failures.append(f"thermal S-channel on 2 processes: {k} = {two.get(k)}, one process {one.get(k)}")
-    hot_snapshots = len(list((tmp / "hot2" / "particles").glob("*.vtu")))
+    hot_snapshots = len(snapshots_of(tmp / "hot2"))  # in pieces; its pictures gather the melt
     if two.get("gathers") != hot_snapshots:
         failures.append(f"thermal S-channel on 2 processes: {two.get('gathers')} gathers for {hot_snapshots} snapshots")
     print(f"thermal S-channel on 2 processes: lowest fill temperature {two.get('lowest_fill_temperature'):.2f} degC, "
@@ -258,7 +266,7 @@ with tempfile.TemporaryDirectory() as tmp:
     run(0, ["run", case, "--out", str(tmp / "whole")] + common + short)
     for n in (2, 4):
         pieces = tmp / f"pieces{n}"
-        run(n, ["run", case, "--out", str(pieces), "--set", "output.vtu_pieces=true"] + common + short)
+        run(n, ["run", case, "--out", str(pieces)] + common + short)  # output.vtu_pieces: true by default
         snapshots = compare_pieces(tmp / "whole", pieces, n)
         same_bytes(tmp / "whole", pieces, "series.csv")
         figures = summary_of(pieces)
@@ -269,7 +277,7 @@ with tempfile.TemporaryDirectory() as tmp:
               f"process's particles; series.csv one process's, no particle gathered")
 
     # The shipped cases not run above, their first 3 ms (the 3D dam break coarser): on 2
-    # processes series.csv and every field of every particle in the last snapshot are one
+    # processes series.csv and every field of every particle in the last snapshot (its pieces) are one
     # process's (the dies from STEP and STL with their inlets, the die that conducts heat, the
     # 2D tank, the fluidity spiral's solidification).
     brief = ["--set", "time.end=0.003", "--set", "time.output_times=[]", "--set", "time.output_interval=0.001",
@@ -280,8 +288,11 @@ with tempfile.TemporaryDirectory() as tmp:
         for n in (1, 2):
             run(n if n > 1 else 0, ["run", str(source / "cases" / f"{name}.yaml"), "--out", str(tmp / f"{name}{n}")] + brief + extra)
         same_bytes(tmp / f"{name}1", tmp / f"{name}2", "series.csv")
-        last = sorted((tmp / f"{name}1" / "particles").glob("*.vtu"))[-1].name
-        one, two = by_id(tmp / f"{name}1" / "particles" / last, None), by_id(tmp / f"{name}2" / "particles" / last, None)
+        whole, pieces = snapshots_of(tmp / f"{name}1")[-1], snapshots_of(tmp / f"{name}2")[-1]
+        last = whole.name
+        one, two = by_id(whole, None), by_id(pieces, None)
+        if pieces.suffix != ".pvtu":
+            failures.append(f"{name} on 2 processes wrote {pieces.name}, not a .pvtu of pieces")
         if not one or one != two:
             failures.append(f"{name} on 2 processes: {last} holds other particles or values than on one process")
         # The summary's figures of the particles come from reductions, the nearest distances
@@ -290,7 +301,7 @@ with tempfile.TemporaryDirectory() as tmp:
         for key in SUMMED + [k for k in first if k.startswith(("hydrostatic_", "injected_", "inlet_"))]:
             if key not in first or second.get(key) != first[key]:
                 failures.append(f"{name} on 2 processes: summary {key} = {second.get(key)}, one process {first.get(key)}")
-        print(f"{name} on 2 processes: series.csv, {last} ({len(one)} particles, every field) and the summary's "
+        print(f"{name} on 2 processes: series.csv, {pieces.name}'s pieces ({len(one)} particles, every field: {last} on one) and the summary's "
               f"figures (nearest distance {first.get('neighbour_spacing_mean'):.6f} dp) as on one process")
 
     # More processes than a tiny case has particles: a clear error, not a hang.

@@ -185,7 +185,7 @@ struct Case {
 
     // output
     bool write_vtu = true;
-    bool vtu_pieces = false;  // under mpirun: one piece per process and a .pvtu
+    bool vtu_pieces = true;  // under mpirun: one piece per process and a .pvtu
     bool write_png = true;
     std::string picture_field = "pressure";  // pressure | speed
     int picture_width = 1200;

@@ -297,8 +297,8 @@ std::vector<CaseKey> make_table() {
 
         {.path = "output.vtu", .type = boolean, .default_yaml = "true",
          .doc = "Write VTU snapshots.", .field = SPHCAST_FIELD(c.write_vtu)},
-        {.path = "output.vtu_pieces", .type = boolean, .default_yaml = "false",
-         .doc = "Under mpirun: each process writes its own particles as a piece (particles/particles_N_pK.vtu) and process 0 a .pvtu that lists them, which particles.pvd indexes; false: process 0 gathers the particles into one .vtu. No effect on one process.",
+        {.path = "output.vtu_pieces", .type = boolean, .default_yaml = "true",
+         .doc = "Under mpirun: each process writes its own particles as a piece (particles/particles_N_pK.vtu) and process 0 a .pvtu that lists them, which particles.pvd indexes, so no process holds every particle; false: process 0 gathers the particles into one .vtu, as one process writes it. No effect on one process.",
          .field = SPHCAST_FIELD(c.vtu_pieces)},
         {.path = "output.png", .type = boolean, .default_yaml = "true",
          .doc = "Write PNG pictures (2D cases with a geometry file).", .field = SPHCAST_FIELD(c.write_png)},
