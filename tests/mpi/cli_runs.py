@@ -71,26 +71,25 @@ def by_id(path, fields=("velocity", "pressure", "density")):
     return out
 
 
-def compare_pieces(whole, pieces, processes):
-    import xml.etree.ElementTree as ET
-    files = [ds.get("file") for ds in ET.parse(pieces / "particles.pvd").getroot().iter("DataSet")]
-    serial = [ds.get("file") for ds in ET.parse(whole / "particles.pvd").getroot().iter("DataSet")]
-    if len(files) != len(serial) or not all(f.endswith(".pvtu") for f in files):
-        failures.append(f"{pieces}/particles.pvd lists {files}, one process {serial}")
-        return 0
-    for f, s in zip(files, serial):
-        listed = [p.get("Source") for p in ET.parse(pieces / f).getroot().iter("Piece")]
-        if len(listed) != processes:
-            failures.append(f"{f} lists {len(listed)} pieces for {processes} processes")
-        if by_id(pieces / f) != by_id(whole / s):
-            failures.append(f"{pieces / f} does not hold {whole / s}'s particles")
-    return len(files)
-
-
 def snapshots_of(d):
     """The snapshots particles.pvd lists, as paths: .vtu files (one process, or gathered) or .pvtu (in pieces)."""
     import xml.etree.ElementTree as ET
     return [d / ds.get("file") for ds in ET.parse(d / "particles.pvd").getroot().iter("DataSet")]
+
+
+def compare_pieces(whole, pieces, processes):
+    import xml.etree.ElementTree as ET
+    files, serial = snapshots_of(pieces), snapshots_of(whole)
+    if len(files) != len(serial) or not all(f.suffix == ".pvtu" for f in files):
+        failures.append(f"{pieces}/particles.pvd lists {[f.name for f in files]}, one process {[s.name for s in serial]}")
+        return 0
+    for f, s in zip(files, serial):
+        listed = [p.get("Source") for p in ET.parse(f).getroot().iter("Piece")]
+        if len(listed) != processes:
+            failures.append(f"{f.name} lists {len(listed)} pieces for {processes} processes")
+        if by_id(f) != by_id(s):
+            failures.append(f"{f} does not hold {s}'s particles")
+    return len(files)
 
 
 def same_bytes(a, b, name):

@@ -276,24 +276,22 @@ std::vector<char> within_reach(const ParticleGroup& targets, const ParticleGroup
     std::vector<char> near(targets.size(), 0);
     if (targets.empty() || sources.empty() || !(reach > 0)) return near;
     const VectorRef<D> xs = vector_field<D>(sources, "position"), xt = vector_field<D>(targets, "position");
-    Vec<D, double> lo, hi;
-    for (int a = 0; a < D; ++a) lo[a] = hi[a] = xs.c[a][0];
-    for (std::size_t j = 0; j < sources.size(); ++j)
-        for (int a = 0; a < D; ++a) {
-            lo[a] = std::min(lo[a], double(xs.c[a][j]));
-            hi[a] = std::max(hi[a], double(xs.c[a][j]));
-        }
+    const CellLattice<D> box = lattice_of(xs, sources.size());
+    Vec<D, double> lo;
+    for (int a = 0; a < D; ++a) lo[a] = box.lo[a];
     // Cells of `reach` over the sources' box and one cell round it, wider if they would be
     // more than 2^24 (a byte each).
     double cell = reach;
-    auto cells = [&] {
-        double n = 1;
-        for (int a = 0; a < D; ++a) n *= std::floor((hi[a] - lo[a]) / cell) + 3;
-        return n;
-    };
-    while (cells() > double(1 << 24)) cell *= 1.25;
     std::array<long, D> dims{};
-    for (int a = 0; a < D; ++a) dims[a] = long(std::floor((hi[a] - lo[a]) / cell)) + 3;
+    std::size_t total = 0;
+    do {
+        if (total > 0) cell *= 1.25;
+        total = 1;
+        for (int a = 0; a < D; ++a) {
+            dims[a] = long(std::floor((double(box.hi[a]) - lo[a]) / cell)) + 3;
+            total *= std::size_t(dims[a]);
+        }
+    } while (total > std::size_t(1) << 24);
     auto coords = [&](const VectorRef<D>& x, std::size_t i, std::array<long, D>& c) {
         bool inside = true;
         for (int a = 0; a < D; ++a) {
@@ -307,8 +305,6 @@ std::vector<char> within_reach(const ParticleGroup& targets, const ParticleGroup
         for (int a = D - 1; a >= 0; --a) k = k * dims[a] + c[a];
         return std::size_t(k);
     };
-    std::size_t total = 1;
-    for (int a = 0; a < D; ++a) total *= std::size_t(dims[a]);
     std::vector<char> marked(total, 0);
     std::array<long, D> c{}, n{};
     for (std::size_t j = 0; j < sources.size(); ++j) {
@@ -328,8 +324,8 @@ std::vector<char> Decomposition<D>::walls_near_melt(const Particles<D>& p) const
 }
 
 template <int D>
-float Decomposition<D>::wall_weight(bool near_melt) const {
-    return float(cost_scale_ * (near_melt ? options_.near_wall_weight : options_.wall_weight));
+double Decomposition<D>::wall_work(bool near_melt) const {
+    return near_melt ? options_.near_wall_weight : options_.wall_weight;
 }
 
 // The melt and the walls this process owns, weighted.
@@ -339,7 +335,7 @@ double Decomposition<D>::work(const Particles<D>& p) const {
     const std::uint8_t* halo = integer_field<std::uint8_t>(p.wall, "halo");
     double walls = 0;
     for (std::size_t i = 0; i < p.wall.size(); ++i)
-        if (!halo[i]) walls += near[i] ? options_.near_wall_weight : options_.wall_weight;
+        if (!halo[i]) walls += wall_work(near[i] != 0);
     return cost_scale_ * (double(owned_count(p.fluid)) + walls);
 }
 
@@ -370,7 +366,7 @@ void Decomposition<D>::partition(const Particles<D>& p, const std::vector<char>&
         }
     };
     add(p.fluid, [&](std::size_t) { return float(cost_scale_); });
-    add(p.wall, [&](std::size_t i) { return wall_weight(walls_near_melt[i] != 0); });
+    add(p.wall, [&](std::size_t i) { return float(cost_scale_ * wall_work(walls_near_melt[i] != 0)); });
     Zoltan_Set_Num_Obj_Fn(zz_, object_count, &o);
     Zoltan_Set_Obj_List_Fn(zz_, object_list, &o);
     Zoltan_Set_Num_Geom_Fn(zz_, geometry_dimension, &o);

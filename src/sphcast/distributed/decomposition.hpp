@@ -147,7 +147,7 @@ private:
     const GroupHalo* halo_of(const ParticleGroup& g) const;
     double reduce(double v, MPI_Op op) const;
     double work(const Particles<D>& p) const;
-    float wall_weight(bool near_melt) const;
+    double wall_work(bool near_melt) const;  // a wall's counted work, melt particle = 1
 
     MPI_Comm comm_;
     int rank_ = 0, size_ = 1;
