@@ -103,7 +103,7 @@ void register_all() {
             }
         }
         // The paper's scheme and the modern preset (numerics.scheme), each at its own smoothing
-        // length (1.3 dp; Wendland C2 at 2 dp), the modern preset without particle shifting, its
+        // length (1.3 dp; Wendland C2 at 1.73 dp in 3D), the modern preset without particle shifting, its
         // terms without shifting on the paper's cubic spline at 1.3 dp, and the modern preset
         // with Morris' viscous term in place of the strain-rate passes: one step's cost each.
         for (const std::string scheme : {"paper", "modern", "modern_unshifted", "modern_unshifted_cubic", "modern_morris"}) {

@@ -50,6 +50,13 @@ std::string removed(int line) {
     return out;
 }
 
+// `minimal` in 3D.
+std::string minimal_3d() {
+    std::string text = replaced(1, "dimension: 3");
+    text = text.replace(text.find("[0, 0]"), 6, "[0, 0, 0]");
+    return text.replace(text.find("[0.5, 1.0]"), 10, "[0.5, 1.0, 0.2]");
+}
+
 // `minimal` with its fluid boxes given as `list`.
 std::string with_fluid_boxes(const std::string& list) {
     return minimal.substr(0, minimal.find("  fluid_boxes")) + "  fluid_boxes: " + list + "\n";
@@ -140,7 +147,7 @@ TEST(CaseReader, ModernSchemePresetsItsDefaultsAndTheCaseOverridesThem) {
     EXPECT_EQ(paper.kernel, "cubic_spline");
     EXPECT_EQ(paper.smoothing_ratio, 1.3);
     EXPECT_EQ(modern.kernel, "wendland_c2");
-    EXPECT_EQ(modern.smoothing_ratio, 2.0);
+    EXPECT_EQ(modern.smoothing_ratio, 2.0);  // in 2D; 1.73 in 3D (below)
     EXPECT_EQ(paper.lj_speed, "max_velocity");
     EXPECT_EQ(modern.lj_speed, "gate");
     EXPECT_EQ(paper.viscous_form, "strain_rate");
@@ -152,6 +159,10 @@ TEST(CaseReader, ModernSchemePresetsItsDefaultsAndTheCaseOverridesThem) {
     const Case given = read_case_text(minimal + "numerics: {artificial_viscosity: {alpha: 0.2}, scheme: modern}\n", "min.yaml");
     EXPECT_EQ(given.av_alpha, 0.2);
     EXPECT_EQ(given.density_diffusion, "fourtakas");
+    const Case modern_3d = read_case_text(minimal_3d(), "3d.yaml", {"numerics.scheme=modern"});
+    EXPECT_EQ(modern_3d.smoothing_ratio, 1.73);
+    EXPECT_EQ(modern_3d.kernel, "wendland_c2");
+    EXPECT_EQ(read_case_text(minimal_3d(), "3d.yaml").smoothing_ratio, 1.3);
 }
 
 TEST(CaseReader, ReadsEveryKeyOfAFile) {
@@ -235,10 +246,7 @@ TEST(CaseReader, ReadsEveryKeyOfAFile) {
 }
 
 TEST(CaseReader, VectorDefaultsFollowTheDimension) {
-    std::string text = replaced(1, "dimension: 3");
-    text = text.replace(text.find("[0, 0]"), 6, "[0, 0, 0]");
-    text = text.replace(text.find("[0.5, 1.0]"), 10, "[0.5, 1.0, 0.2]");
-    const Case c = read_case_text(text, "3d.yaml");
+    const Case c = read_case_text(minimal_3d(), "3d.yaml");
     EXPECT_EQ(c.gravity, (Vec3{0, 0, -9.81}));
     EXPECT_EQ(c.fluid_boxes[0].velocity, (Vec3{0, 0, 0}));
     EXPECT_EQ(c.fluid_boxes[0].max, (Vec3{0.5, 1.0, 0.2}));

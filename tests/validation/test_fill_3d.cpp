@@ -132,8 +132,8 @@ TEST(Fill3D, PaperDieModel2FillsAtTheInletFlowRate) {
 // deviation was 32.5 % (`walls.lj_speed: max_velocity`: still 84.9 m/s at 4 ms; the paper's
 // scheme, damped by alpha = 0.2, 37.7 m/s at 0.25 ms and 112.8 m/s at 0.75 ms); with D at the
 // gate velocity (81 m^2/s^2) the fastest particle stays near the gate jets' 30 m/s that the
-// case names and the worst step is 5.65 % (fastest 33.9 m/s; with shifting at A = 2 35.2 m/s and
-// 6.9 %; about 1 % at the outputs). 25 s on one thread.
+// case names and the worst step is 6.12 % (fastest 33.9 m/s; on Wendland C2 at h = 2 dp 33.9 m/s
+// and 5.65 %, with shifting at A = 2 35.2 m/s and 6.9 %; about 1 % at the outputs). 25 s on one thread.
 TEST(Fill3D, DieModel2StartAtLowDissipationKeepsTheMeltTogether) {
     const Case c = read_case(std::string(SPHCAST_SOURCE_DIR) + "/cases/die_model2_3d.yaml",
                              {"numerics.scheme=modern", "numerics.artificial_viscosity.alpha=0.02"});

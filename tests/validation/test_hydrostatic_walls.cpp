@@ -108,9 +108,10 @@ TEST(HydrostaticWalls, Tank3DAtSmoothingRatio15BottomRowAndSideColumns) {
     EXPECT_LT(e.side_columns, 0.02);
 }
 
-// The modern preset (Wendland C2 at h = 2 dp, Fourtakas density diffusion, alpha = 0.02) on
-// the 2 % asked for, in 2D and 3D. Measured: 2D bottom row 1.15 % (uniformly high), side
-// columns 0.51 %; 3D bottom row 1.46 %, side columns 0.77 %.
+// The modern preset (Wendland C2 at h = 2 dp in 2D and 1.73 dp in 3D, Fourtakas density
+// diffusion, alpha = 0.02) on the 2 % asked for, in 2D and 3D. Measured: 2D bottom row 1.15 %
+// (uniformly high), side columns 0.51 %; 3D bottom row 1.43 %, side columns 0.73 % (at h = 2 dp
+// 1.44 %, 0.77 %).
 TEST(HydrostaticWalls, ModernSchemeBottomRowAndSideColumns) {
     const WallErrors e2 = hydrostatic_errors_at_the_walls<2>("hydrostatic_2d", {"numerics.scheme=modern"});
     EXPECT_LT(e2.bottom_row, 0.02);

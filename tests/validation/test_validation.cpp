@@ -53,9 +53,10 @@ TEST(Validation, HydrostaticTank3D) {
     expect_tank_at_rest(run_shipped_case("hydrostatic_3d"));
 }
 
-// The modern preset, the same bars. Measured: residual speed 0.67 %, bottom +1.26 %, gradient
-// +1.34 %, mean nearest distance 0.985 dp (without shifting 0.74 %; the cubic spline at 1.3 dp
-// without shifting: 0.60 %, +1.57 %, 0.996 dp).
+// The modern preset (in 3D Wendland C2 at h = 1.73 dp), the same bars. Measured: residual speed
+// 0.46 %, bottom +1.35 %, gradient +1.51 %, mean nearest distance 0.991 dp (at h = 2 dp 0.67 %,
+// +1.26 %, 0.985 dp; at 1.5 dp 0.49 %, +0.93 %; the cubic spline at 1.3 dp without shifting:
+// 0.60 %, +1.57 %, 0.996 dp).
 TEST(Validation, HydrostaticTank3DModernScheme) {
     expect_tank_at_rest(run_shipped_case("hydrostatic_3d", {"numerics.scheme=modern"}));
 }
@@ -88,11 +89,12 @@ TEST(Validation, DamBreak3DFront) {
     expect_front_matches_martin_moyce(run_shipped_case("dam_break_3d"), 0.015);
 }
 
-// The same two runs with the modern preset (Wendland C2 at h = 2 dp, Fourtakas density
-// diffusion, alpha = 0.02, no MLS, particle shifting at A = 0.5), against the same bars.
-// Measured: 2D front +2.60 %, shifted 2.39 %, raw 12.3 %, height 1.57 %, density 0.68 %; 3D
-// front -0.71 %, shifted 2.21 %, raw 11.0 %, height 2.67 %, density 0.87 % (the paper's scheme:
-// +1.18 % and -0.37 %; without shifting 2D +2.40 %, 3D +0.98 %). Less dissipation, a faster
+// The same two runs with the modern preset (Wendland C2 at h = 2 dp in 2D and 1.73 dp in 3D,
+// Fourtakas density diffusion, alpha = 0.02, no MLS, particle shifting at A = 0.5), against the
+// same bars. Measured: 2D front +2.60 %, shifted 2.39 %, raw 12.3 %, height 1.57 %, density
+// 0.68 %; 3D front +1.67 %, shifted 2.04 %, raw 11.4 %, height 3.88 %, density 0.83 % (at h =
+// 2 dp -0.71 %, 2.21 %, 11.0 %, 2.67 %, 0.87 %; at 1.5 dp the front +4.17 %; in 2D at 1.73 dp
+// +3.03 %; the paper's scheme: +1.18 % and -0.37 %; without shifting 2D +2.40 %). Less dissipation, a faster
 // front; the 2D front moves by +-0.6 % with the CFL factor (README). Shifting at A = 2 misses
 // the 2D bars (height 6.98 %, density 6.25 %), at A = 1 the front (+3.34 %).
 TEST(Validation, DamBreak2DFrontModernScheme) {

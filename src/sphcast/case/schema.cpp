@@ -30,9 +30,10 @@ std::vector<CaseKey> make_table() {
          .example = "0.01", .unit = "m", .doc = "Initial particle spacing dp.",
          .field = SPHCAST_FIELD(c.spacing)},
         {.path = "particles.smoothing_ratio", .type = number, .default_yaml = "1.3", .modern_default = "2",
-         .min = at_least(1), .max = at_most(3),
-         .doc = "Smoothing length over spacing, h/dp (Wendland C2 wants about 2: at 1.3 and 1.7 the 2D tank at rest "
-                "keeps moving).",
+         .modern_default_3d = "1.73", .min = at_least(1), .max = at_most(3),
+         .doc = "Smoothing length over spacing, h/dp (Wendland C2 wants about 2 in 2D, where at 1.3 and 1.7 the tank at "
+                "rest keeps moving; in 3D 1.73, about DualSPHysics' sqrt(3) dp, with a third fewer neighbours than at 2; "
+                "at 1.5 the 3D dam-break front runs 4 % fast).",
          .field = SPHCAST_FIELD(c.smoothing_ratio)},
 
         {.path = "fluid.density", .type = number, .default_yaml = "1000", .min = above(0),
@@ -68,8 +69,8 @@ std::vector<CaseKey> make_table() {
         // Resolved before every other key: its choice picks the other keys' defaults.
         {.path = "numerics.scheme", .type = choice, .default_yaml = "paper", .choices = {"paper", "modern"},
          .doc = "Preset of the numerics' defaults: the paper's scheme (He et al. 2011), or the modern one "
-                "(Fourtakas density diffusion, artificial viscosity alpha = 0.02, no MLS, Wendland C2 at h = 2 dp, particle "
-                "shifting with A = 0.5; the flux as given). "
+                "(Fourtakas density diffusion, artificial viscosity alpha = 0.02, no MLS, Wendland C2 at h = 2 dp, 1.73 dp in 3D, "
+                "particle shifting with A = 0.5; the flux as given). "
                 "Keys given in the case override it.",
          .field = SPHCAST_FIELD(c.scheme)},
         {.path = "numerics.kernel", .type = choice, .default_yaml = "cubic_spline", .modern_default = "wendland_c2",
@@ -455,7 +456,11 @@ std::string default_text(const CaseKey& key) {
     std::string out;
     out.append("`").append(key.default_yaml).append("`");
     if (!key.default_3d.empty()) out.append(" (2D), `").append(key.default_3d).append("` (3D)");
-    if (!key.modern_default.empty()) out.append("; `").append(key.modern_default).append("` with numerics.scheme: modern");
+    if (!key.modern_default.empty()) {
+        out.append("; `").append(key.modern_default).append("`");
+        if (!key.modern_default_3d.empty()) out.append(" (2D), `").append(key.modern_default_3d).append("` (3D)");
+        out.append(" with numerics.scheme: modern");
+    }
     return out;
 }
 
@@ -493,7 +498,8 @@ std::vector<std::string_view> allowed_choices(const CaseKey& key, int dimension)
 }
 
 std::string_view default_for(const CaseKey& key, int dimension, std::string_view scheme) {
-    if (scheme == "modern" && !key.modern_default.empty()) return key.modern_default;
+    if (scheme == "modern" && !key.modern_default.empty())
+        return dimension == 3 && !key.modern_default_3d.empty() ? key.modern_default_3d : key.modern_default;
     return dimension == 3 && !key.default_3d.empty() ? key.default_3d : key.default_yaml;
 }
 

@@ -49,6 +49,7 @@ struct CaseKey {
     std::string_view default_yaml{};  // YAML text; empty where required
     std::string_view default_3d{};    // the 3D default where it differs from default_yaml
     std::string_view modern_default{};  // the default under numerics.scheme: modern, where it differs
+    std::string_view modern_default_3d{};  // the same in 3D, where it differs from modern_default
     std::optional<Bound> min{};
     std::optional<Bound> max{};
     std::vector<std::string_view> choices{};
