@@ -3,8 +3,9 @@
 
 Runs DualSPHysics v5.4 CPU on its CaseDambreak without the obstacle and sphcast on the same
 tank and column (ds_dambreak_3d.yaml: same dp, same c0, same simulated time), interleaved so
-that host noise hits both alike, on 1 and 2 threads, sphcast at its default h = 1.3 dp and at
-the peer's h = 1.73 dp. Prints every run and the ratios (peer / sphcast) of time to solution,
+that host noise hits both alike, on 1 and 2 threads, sphcast at its default h = 1.3 dp, at
+the peer's h = 1.73 dp, and with numerics.scheme: modern (Wendland C2 at 1.73 dp, density
+diffusion as the peer's case has it, particle shifting). Prints every run and the ratios (peer / sphcast) of time to solution,
 time per step, fluid particle-steps per second and peak memory per particle.
 
 usage: side_by_side.py PEER_BUILD [--sphcast build/sphcast] [--tmax 0.01] [--repeats 2]
@@ -47,11 +48,14 @@ def run_peer(peer, threads, tmax, work):
             "peak_kib": peak_rss_kib(p.stderr)}
 
 
-def run_sphcast(sphcast, threads, ratio, tmax, work):
-    out = work / f"sc_{threads}_{ratio}"
+def run_sphcast(sphcast, threads, setting, tmax, work):
+    """setting: "h=<ratio>dp" (the paper's scheme at that h/dp) or "modern" (the preset)."""
+    out = work / f"sc_{threads}_{setting}"
+    chosen = ["numerics.scheme=modern"] if setting == "modern" else [f"particles.smoothing_ratio={setting[2:-2]}"]
     cmd = ["/usr/bin/time", "-v", str(sphcast), "run", str(here / "ds_dambreak_3d.yaml"), "--out", str(out), "--overwrite",
-           "--quiet", "--threads", str(threads), "--set", f"time.end={tmax}", "--set", f"time.output_interval={tmax}",
-           "--set", f"particles.smoothing_ratio={ratio}"]
+           "--quiet", "--threads", str(threads), "--set", f"time.end={tmax}", "--set", f"time.output_interval={tmax}"]
+    for c in chosen:
+        cmd += ["--set", c]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit(f"sphcast run failed:\n{p.stderr[-2000:]}")
@@ -78,13 +82,13 @@ def main():
     o = a.parse_args()
     work = pathlib.Path(tempfile.mkdtemp(prefix="bench-peer-"))
     runs = {}
+    settings = ("h=1.3dp", "h=1.732dp", "modern")
     print(f"{'run':<26} {'seconds':>8} {'steps':>6} {'particles':>9} {'fluid':>6} {'s/step':>7} {'fluid p-steps/s':>15} {'peak MB':>8}")
     for rep in range(o.repeats):
         for threads in (1, 2):
-            for label, fn in ((f"DualSPHysics t{threads}", lambda: run_peer(o.peer, threads, o.tmax, work)),
-                              (f"sphcast t{threads} h=1.3dp", lambda: run_sphcast(o.sphcast, threads, 1.3, o.tmax, work)),
-                              (f"sphcast t{threads} h=1.732dp", lambda: run_sphcast(o.sphcast, threads, 1.732, o.tmax, work))):
-                r = fn()
+            for setting in ("peer",) + settings:
+                label = f"DualSPHysics t{threads}" if setting == "peer" else f"sphcast t{threads} {setting}"
+                r = run_peer(o.peer, threads, o.tmax, work) if setting == "peer" else run_sphcast(o.sphcast, threads, setting, o.tmax, work)
                 runs.setdefault(label, []).append(r)
                 print(f"{label:<26} {r['seconds']:8.2f} {r['steps']:6d} {r['particles']:9d} {r['fluid']:6d} "
                       f"{r['seconds'] / r['steps']:7.3f} {r['fluid'] * r['steps'] / r['seconds']:15.3e} {r['peak_kib'] / 1024:8.1f}",
@@ -95,9 +99,9 @@ def main():
     print(f"{'ratio peer / sphcast':<30} {'time to solution':>16} {'time per step':>14} {'fluid p-steps/s':>16}")
     for threads in (1, 2):
         peer = med[f"DualSPHysics t{threads}"]
-        for ratio in ("1.3", "1.732"):
-            s = med[f"sphcast t{threads} h={ratio}dp"]
-            print(f"{f't{threads}, sphcast h = {ratio} dp':<30} {peer['seconds'] / s['seconds']:16.2f} "
+        for setting in settings:
+            s = med[f"sphcast t{threads} {setting}"]
+            print(f"{f't{threads}, sphcast {setting}':<30} {peer['seconds'] / s['seconds']:16.2f} "
                   f"{(peer['seconds'] / peer['steps']) / (s['seconds'] / s['steps']):14.2f} "
                   f"{(s['fluid'] * s['steps'] / s['seconds']) / (peer['fluid'] * peer['steps'] / peer['seconds']):16.2f}")
     print("\npeak memory above the idle program, bytes per particle (walls included):")
