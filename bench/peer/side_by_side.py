@@ -48,14 +48,17 @@ def run_peer(peer, threads, tmax, work):
             "peak_kib": peak_rss_kib(p.stderr)}
 
 
+# sphcast's runs: a label and the case entries it sets.
+SETTINGS = {"h=1.3dp": ["particles.smoothing_ratio=1.3"], "h=1.732dp": ["particles.smoothing_ratio=1.732"],
+            "modern": ["numerics.scheme=modern"]}
+
+
 def run_sphcast(sphcast, threads, setting, tmax, work):
-    """setting: "h=<ratio>dp" (the paper's scheme at that h/dp) or "modern" (the preset)."""
     out = work / f"sc_{threads}_{setting}"
-    chosen = ["numerics.scheme=modern"] if setting == "modern" else [f"particles.smoothing_ratio={setting[2:-2]}"]
     cmd = ["/usr/bin/time", "-v", str(sphcast), "run", str(here / "ds_dambreak_3d.yaml"), "--out", str(out), "--overwrite",
            "--quiet", "--threads", str(threads), "--set", f"time.end={tmax}", "--set", f"time.output_interval={tmax}"]
-    for c in chosen:
-        cmd += ["--set", c]
+    for entry in SETTINGS[setting]:
+        cmd += ["--set", entry]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0:
         sys.exit(f"sphcast run failed:\n{p.stderr[-2000:]}")
@@ -82,7 +85,7 @@ def main():
     o = a.parse_args()
     work = pathlib.Path(tempfile.mkdtemp(prefix="bench-peer-"))
     runs = {}
-    settings = ("h=1.3dp", "h=1.732dp", "modern")
+    settings = tuple(SETTINGS)
     print(f"{'run':<26} {'seconds':>8} {'steps':>6} {'particles':>9} {'fluid':>6} {'s/step':>7} {'fluid p-steps/s':>15} {'peak MB':>8}")
     for rep in range(o.repeats):
         for threads in (1, 2):

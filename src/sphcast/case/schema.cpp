@@ -451,17 +451,25 @@ std::string allowed_text(const CaseKey& key) {
     return describe_range(key);
 }
 
+// "`a`", or "`a` (2D), `b` (3D)" where a 3D value differs.
+std::string per_dimension_text(std::string_view value, std::string_view value_3d) {
+    std::string out;
+    out.append("`").append(value).append("`");
+    if (!value_3d.empty()) out.append(" (2D), `").append(value_3d).append("` (3D)");
+    return out;
+}
+
 std::string default_text(const CaseKey& key) {
     if (key.required) return "required";
-    std::string out;
-    out.append("`").append(key.default_yaml).append("`");
-    if (!key.default_3d.empty()) out.append(" (2D), `").append(key.default_3d).append("` (3D)");
-    if (!key.modern_default.empty()) {
-        out.append("; `").append(key.modern_default).append("`");
-        if (!key.modern_default_3d.empty()) out.append(" (2D), `").append(key.modern_default_3d).append("` (3D)");
-        out.append(" with numerics.scheme: modern");
-    }
+    std::string out = per_dimension_text(key.default_yaml, key.default_3d);
+    if (!key.modern_default.empty())
+        out.append("; ").append(per_dimension_text(key.modern_default, key.modern_default_3d)).append(" with numerics.scheme: modern");
     return out;
+}
+
+// The 3D value where it is given and the run is 3D, else the value.
+std::string_view in_dimension(std::string_view value, std::string_view value_3d, int dimension) {
+    return dimension == 3 && !value_3d.empty() ? value_3d : value;
 }
 
 }  // namespace
@@ -498,9 +506,8 @@ std::vector<std::string_view> allowed_choices(const CaseKey& key, int dimension)
 }
 
 std::string_view default_for(const CaseKey& key, int dimension, std::string_view scheme) {
-    if (scheme == "modern" && !key.modern_default.empty())
-        return dimension == 3 && !key.modern_default_3d.empty() ? key.modern_default_3d : key.modern_default;
-    return dimension == 3 && !key.default_3d.empty() ? key.default_3d : key.default_yaml;
+    if (scheme == "modern" && !key.modern_default.empty()) return in_dimension(key.modern_default, key.modern_default_3d, dimension);
+    return in_dimension(key.default_yaml, key.default_3d, dimension);
 }
 
 std::string_view example_for(const CaseKey& key) {
