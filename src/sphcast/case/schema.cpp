@@ -160,7 +160,7 @@ std::vector<CaseKey> make_table() {
          .doc = "The speed v of the repulsion D: fluid.max_velocity (the paper's), or gate: the shot's fastest gate velocity, the speed the melt meets the walls with (fluid.max_velocity where there is no inlet or its shot stands still).",
          .field = SPHCAST_FIELD(c.lj_speed)},
         {.path = "walls.lj_r0_ratio", .type = number, .default_yaml = "1.0", .min = above(0),
-         .doc = "Repulsion cut-off r0 = lj_r0_ratio * dp. Below 0.71 (2D) or 0.87 (3D), half a diagonal of a wall lattice's cell, a melt particle can rest inside the cell, out of every wall particle's reach (docs/validation.md, jet impingement).",
+         .doc = "Repulsion cut-off r0 = lj_r0_ratio * dp. Below 0.71 (2D) or 0.87 (3D), half a diagonal of a lattice cell, a melt particle can rest among the wall particles out of their reach, and where two walls meet at a corner their particles leave wider holes (docs/validation.md, jet impingement).",
          .field = SPHCAST_FIELD(c.lj_r0_ratio)},
         {.path = "walls.lj_n1", .type = integer, .default_yaml = "12", .min = at_least(2),
          .doc = "Repulsive exponent; must exceed walls.lj_n2.", .field = SPHCAST_FIELD(c.lj_n1)},
